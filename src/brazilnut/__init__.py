@@ -1,0 +1,27 @@
+"""brazilnut: the hydrodynamic model of Brazil-nut segregation of Trujillo & Herrmann,
+Physica A 330 (2003) 519, in D = 2 and D = 3, as pure functions of a :class:`Scene`.
+
+>>> from brazilnut import Scene, temperature_ratio, settling_velocity
+>>> s = Scene(D=2, e=0.83, nu=0.34, phi=4.0)
+>>> float(temperature_ratio(s)) > 1
+True
+"""
+
+from .errors import ConvergenceError
+from .expansion import expansion_C
+from .motion import height, rise_velocity, settling_velocity
+from .scene import Scene
+from .temperature import temperature_difference, temperature_profiles, temperature_ratio
+
+__all__ = [
+    "Scene",
+    "temperature_ratio",
+    "temperature_difference",
+    "temperature_profiles",
+    "expansion_C",
+    "settling_velocity",
+    "rise_velocity",
+    "height",
+    "ConvergenceError",
+]
+__version__ = "0.1.0"

@@ -1,0 +1,90 @@
+"""The intruder's motion (Sec. V): buoyancy, Stokes drag, rise velocity and height.
+
+Equation of motion (Eqmov), with V_I = Omega_D r_I^D / D and rho the material density:
+    V_I rho du/dt = -V_I alpha rho Delta T_g g_vec - 6 pi mu r_I u,   mu = mu0 T0^{1/2},
+which, upward positive, is du/dt = alpha Delta T g - u / tau_r with
+    t0 = Omega_D rho / (6 pi D mu r_F^{1-D})       (as printed),
+    tau_r = t0 phi^{D-1}                            (relaxation time),
+    u_s = alpha Delta T g tau_r                     ((us) as printed drops g: erratum),
+    u(t) = u_s (1 - exp(-t / tau_r))                (Eq. (u)),
+    z(t) = u_s (t - tau_r (1 - exp(-t / tau_r)))    ((z) prints t0 phi, its D = 2 case).
+In D = 2 the printed t0 (a 3D Stokes drag with the 2D viscosity and a volumetric
+density) has units s cm^-2, not s; the printed formulas are evaluated with CGS
+numbers anyway and u reported in cm/s, z in cm, as the paper does (erratum).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import _special as sp
+from .expansion import check_choice, expansion_C, EXPANSION_FORMS
+from .fluid import mu0
+from .scene import Scene, omega_D
+from .temperature import FIELDS, temperature_difference
+
+
+def _scalar(x):
+    x = np.asarray(x)
+    return x[()] if x.ndim == 0 else x
+
+
+def alpha(scene: Scene, expansion: str = "printed"):
+    """Thermal expansion coefficient alpha = C(nu) / T0 [1/erg] (Sec. IV, Appendix B)."""
+    return expansion_C(scene.D, scene.nu, expansion) / scene.T0
+
+
+def time_scale(scene: Scene):
+    """t0 = Omega_D rho / (6 pi D mu r_F^{1-D}) with mu = mu0 T0^{1/2}, as printed (below Eq. (u)).
+
+    A time [s] in D = 3; in D = 2 its CGS units are s cm^-2 (see the module docstring).
+    """
+    D = scene.D
+    mu = mu0(scene) * np.sqrt(scene.T0)
+    return omega_D(D) * scene.rho * scene.r_F ** (D - 1) / (6.0 * math.pi * D * mu)
+
+
+def relaxation_time(scene: Scene):
+    """tau_r = t0 phi^{D-1}, the relaxation time of Eq. (u) [s in CGS numbers]."""
+    return time_scale(scene) * scene.phi ** (scene.D - 1)
+
+
+def settling_velocity(scene: Scene, field: str = "linearised", expansion: str = "printed"):
+    """Terminal rise velocity u_s = alpha Delta T g t0 phi^{D-1} [cm/s], Eq. (us) with g restored.
+
+    Proportional to g; zero for e = 1.
+    """
+    check_choice("field", field, FIELDS)
+    check_choice("expansion", expansion, EXPANSION_FORMS)
+    return _scalar(alpha(scene, expansion) * temperature_difference(scene, field) * scene.g
+                   * relaxation_time(scene))
+
+
+def _check_time(t):
+    t = np.asarray(t, dtype=float)
+    bad = ~(np.isfinite(t) & (t >= 0))
+    if np.any(bad):
+        first = float(t[bad][0]) if t.ndim else float(t)
+        raise ValueError(f"t = {first!r} is outside the allowed range 0 <= t < inf (seconds)")
+    return t
+
+
+def rise_velocity(scene: Scene, t, field: str = "linearised", expansion: str = "printed"):
+    """u(t) = u_s (1 - exp(-t / tau_r)) [cm/s], Eq. (u); t [s] broadcasts against the scene."""
+    t = _check_time(t)
+    u_s = settling_velocity(scene, field, expansion)
+    return _scalar(u_s * -np.expm1(-t / relaxation_time(scene)))
+
+
+def height(scene: Scene, t, field: str = "linearised", expansion: str = "printed"):
+    """z(t) = u_s (t - tau_r (1 - exp(-t / tau_r))) [cm], Eq. (z) with t0 phi -> t0 phi^{D-1}.
+
+    Evaluated as u_s tau_r (x - 1 + e^{-x}), x = t / tau_r, with a series for small x,
+    so that t << tau_r (where z ~ u_s t^2 / (2 tau_r)) keeps full relative accuracy.
+    """
+    t = _check_time(t)
+    u_s = settling_velocity(scene, field, expansion)
+    tau_r = relaxation_time(scene)
+    return _scalar(u_s * tau_r * sp.x_plus_expm1_neg(t / tau_r))

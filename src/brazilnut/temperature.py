@@ -1,0 +1,178 @@
+"""The granular temperature around the intruder (Sec. III of the paper).
+
+Region of Fig. 1 (a): xi = xi_I for 0 < r <= r_I, xi = xi_F for r_I < r <= r0,
+T(r0) = T0, value and flux continuous at r_I (Eqs. (ind), (Bound1), (Bound2)).
+Region (b), the "homogeneous case": xi = xi_F everywhere; this is what (Temp22D)
+and (Temp23D) solve, although the text says "lambda_I = 0" (erratum).
+
+Two fields, both linear in a field variable f with f'' + (D-1)/r f' = lambda^2 f:
+- ``"linearised"``: the paper's Eq. (eqw), f = w = T^{1/2}, lambda^2 = xi / (2 kappa0);
+- ``"exact"``: no linearisation. Because T^{1/2} dT/dr = (2/3) d(T^{3/2})/dr,
+  Eq. (ec1) is exactly linear in f = U = T^{3/2} with lambda^2 = 3 xi / (2 kappa0).
+In both, T = f^p with p = FIELD_POWER[field].
+
+The closed form (theta), (A-), (B+), (Temp12D), (Temp22D) and their 3D
+counterparts is rearranged (derivation in the README) into
+
+    f1(0) / f2(0) = R,   log R = log I(b) - log I(a) - log1p(-S),
+    S = (h(b) - h(a)) x^{D-2} I(b) K(b) (1 - I(b) K(c) / (I(c) K(b))),
+
+with a = lambda_I r_I, b = lambda_F r_I, c = lambda_F r0 and h(x) = x I1(x)/I(x),
+so that tau = R^p and Delta T = T2(0) (R^p - 1) are computed with expm1 and
+without differences of nearly equal numbers or overflowing Bessel functions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _special as sp
+from .expansion import check_choice
+from .fluid import kappa0, xi_F, xi_I
+from .scene import Scene
+
+FIELDS = ("linearised", "exact")
+METHODS = ("closed-form", "closed-form-naive", "bvp", "shooting", "finite-difference")
+
+#: T = f**FIELD_POWER[field] for the field variable f (w = T^{1/2} or U = T^{3/2}).
+FIELD_POWER = {"linearised": 2.0, "exact": 2.0 / 3.0}
+_LAMBDA2_FACTOR = {"linearised": 1.0, "exact": 3.0}
+
+
+def _scalar(x):
+    x = np.asarray(x)
+    return x[()] if x.ndim == 0 else x
+
+
+def decay_rates(scene: Scene, field: str = "linearised"):
+    """(lambda_I, lambda_F) [1/cm] of Eq. (ind).
+
+    linearised: lambda^2 = xi / (2 kappa0) (the paper); exact: lambda^2 = 3 xi / (2 kappa0).
+    """
+    check_choice("field", field, FIELDS)
+    k = _LAMBDA2_FACTOR[field] / (2.0 * kappa0(scene))
+    return np.sqrt(k * xi_I(scene)), np.sqrt(k * xi_F(scene))
+
+
+def _arguments(scene: Scene, field: str):
+    lam_I, lam_F = decay_rates(scene, field)
+    a = lam_I * scene.r_I
+    b = lam_F * scene.r_I
+    c = lam_F * scene.r0
+    return a, b, c
+
+
+def _S(D, a, b, x):
+    """S(x) = (h(b) - h(a)) b^{D-2} I(b) K(b) (1 - I(b) K(x) / (I(x) K(b))) for x >= b."""
+    dh = sp.log_derivative(D, b) - sp.log_derivative(D, a)
+    return dh * sp.ik_product(D, b) * (1.0 - sp.ik_cross_ratio(D, b, x))
+
+
+def _log_centre_ratio(scene: Scene, field: str):
+    """(log R, log I(c), elastic mask), R = f1(0)/f2(0); elastic (e = 1) entries are garbage."""
+    D = scene.D
+    a, b, c = _arguments(scene, field)
+    elastic = np.asarray(b == 0)
+    with np.errstate(all="ignore"):
+        log_R = sp.log_I(D, b) - sp.log_I(D, a) - np.log1p(-_S(D, a, b, c))
+        log_Ic = sp.log_I(D, c)
+    return log_R, log_Ic, elastic
+
+
+def _check_method(method, options):
+    check_choice("method", method, METHODS)
+    if method == "closed-form" and options:
+        raise ValueError(f"method='closed-form' takes no options, got {sorted(options)}")
+
+
+def _other_method_centre(scene, field, method, options):
+    if method == "closed-form-naive":
+        from . import naive
+        return naive.centre_temperatures(scene, field, **options)
+    from . import numerics
+    return numerics.centre_temperatures(scene, field, method, **options)
+
+
+def temperature_ratio(scene: Scene, field: str = "linearised", method: str = "closed-form", **options):
+    """tau = T1(0) / T2(0), the temperature ratio of Sec. III.C (Fig. 2).
+
+    Depends on D, e, nu, phi, N and r0_ratio only. tau > 1 when lambda_I < lambda_F,
+    tau = 1 exactly for e = 1. ``method`` other than "closed-form" is for
+    comparison only (see brazilnut.naive and brazilnut.numerics).
+    """
+    check_choice("field", field, FIELDS)
+    _check_method(method, options)
+    if method != "closed-form":
+        T1, T2 = _other_method_centre(scene, field, method, options)
+        return _scalar(np.asarray(T1) / np.asarray(T2))
+    log_R, _, elastic = _log_centre_ratio(scene, field)
+    with np.errstate(over="ignore"):
+        tau = np.exp(FIELD_POWER[field] * log_R)
+    return _scalar(np.where(elastic, 1.0, tau))
+
+
+def temperature_difference(scene: Scene, field: str = "linearised", method: str = "closed-form", **options):
+    """Delta T_g = T1(0) - T2(0) [erg], Eqs. (deltaT1) and (deltaT2).
+
+    Computed as T2(0) expm1(p log R) in logarithms, so that nearly elastic grains
+    keep full relative accuracy and huge Bessel arguments give a correctly signed
+    0 instead of NaN. Zero for e = 1.
+    """
+    check_choice("field", field, FIELDS)
+    _check_method(method, options)
+    if method != "closed-form":
+        T1, T2 = _other_method_centre(scene, field, method, options)
+        return _scalar(np.asarray(T1) - np.asarray(T2))
+    p = FIELD_POWER[field]
+    log_R, log_Ic, elastic = _log_centre_ratio(scene, field)
+    y = p * log_R
+    with np.errstate(all="ignore"):
+        dT = scene.T0 * np.sign(y) * np.exp(sp.log_abs_expm1(y) - p * log_Ic)
+        dT = np.where(y == 0, 0.0, dT)
+    return _scalar(np.where(elastic, 0.0, dT))
+
+
+def _check_radius(scene: Scene, r):
+    r = np.asarray(r, dtype=float)
+    r, r0 = np.broadcast_arrays(r, scene.r0)
+    bad = ~(np.isfinite(r) & (r >= 0) & (r <= r0))
+    if np.any(bad):
+        i = tuple(int(k) for k in np.argwhere(bad)[0]) if bad.ndim else ()
+        raise ValueError(f"r = {float(r[i])!r} is outside the allowed range 0 <= r <= r0 = {float(r0[i])!r} cm")
+    return r
+
+
+def temperature_profiles(scene: Scene, r, field: str = "linearised", method: str = "closed-form", **options):
+    """(T1(r), T2(r)) [erg] for 0 <= r <= r0: Eqs. (Temp12D), (Temp22D), (Temp13D), (Temp23D).
+
+    T1 is the temperature with the intruder (Fig. 1a), T2 without (Fig. 1b).
+    ``r`` broadcasts against the scene's arrays.
+    """
+    check_choice("field", field, FIELDS)
+    _check_method(method, options)
+    r = _check_radius(scene, r)
+    if method != "closed-form":
+        if method == "closed-form-naive":
+            from . import naive
+            return naive.profiles(scene, r, field, **options)
+        from . import numerics
+        return numerics.profiles(scene, r, field, method, **options)
+    D, p = scene.D, FIELD_POWER[field]
+    lam_I, lam_F = decay_rates(scene, field)
+    a, b, c = lam_I * scene.r_I, lam_F * scene.r_I, lam_F * scene.r0
+    a, b, c, r, lam_I, lam_F, r_I = np.broadcast_arrays(a, b, c, r, lam_I, lam_F, scene.r_I)
+    with np.errstate(all="ignore"):
+        x = lam_F * r
+        log_Ic = sp.log_I(D, c)
+        log_Sc = np.log1p(-_S(D, a, b, c))
+        log_T2 = p * (sp.log_I(D, x) - log_Ic)
+        inner = r <= r_I
+        xo = np.maximum(x, b)  # the outer formula is only evaluated for r >= r_I
+        log_outer = sp.log_I(D, xo) - log_Ic + np.log1p(-_S(D, a, b, xo)) - log_Sc
+        log_inner = sp.log_I(D, lam_I * r) - sp.log_I(D, a) + sp.log_I(D, b) - log_Ic - log_Sc
+        log_T1 = p * np.where(inner, log_inner, log_outer)
+        T0 = np.broadcast_to(scene.T0, log_T1.shape)
+        elastic = lam_F == 0
+        T1 = np.where(elastic, T0, T0 * np.exp(log_T1))
+        T2 = np.where(elastic, T0, T0 * np.exp(log_T2))
+    return _scalar(T1), _scalar(T2)
