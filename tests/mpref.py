@@ -312,3 +312,30 @@ class Ref:
             s = t / tr
             val = tr * (s + mp.expm1(-s))
         return self.u_s(field, form) * val
+
+
+# ---------------------------------------------------------------- comparison helper
+import numpy as _np  # noqa: E402
+
+TINY = _np.finfo(float).tiny  # smallest normal float64
+HUGE = _np.finfo(float).max
+
+
+def assert_matches(got, ref, rtol, atol=0.0, what=""):
+    """Assert a float64 result against an mpf reference.
+
+    Where the reference is a normal float64 number: |got - ref| <= atol + rtol |ref|.
+    Where it is beyond the normal range: got is the correctly signed 0 (or a subnormal of
+    the right sign) or the correctly signed inf. Never NaN.
+    """
+    got = float(_np.asarray(got, dtype=float))
+    msg = f"{what}: got {got!r}, reference {mp.nstr(ref, 20)}"
+    assert not _np.isnan(got), msg
+    if abs(ref) > HUGE:
+        assert _np.isinf(got) and (got > 0) == (ref > 0), msg
+    elif abs(ref) < TINY and atol < TINY:
+        assert abs(got) < 2 * TINY, msg
+        if ref != 0:
+            assert _np.signbit(got) == (ref < 0), msg + " (wrong sign of the underflowed value)"
+    else:
+        assert abs(got - ref) <= atol + rtol * abs(ref), msg + f" (rel. err. {mp.nstr((got - ref) / ref, 3)}, rtol {rtol:g})"
