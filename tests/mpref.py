@@ -339,3 +339,59 @@ def assert_matches(got, ref, rtol, atol=0.0, what=""):
             assert _np.signbit(got) == (ref < 0), msg + " (wrong sign of the underflowed value)"
     else:
         assert abs(got - ref) <= atol + rtol * abs(ref), msg + f" (rel. err. {mp.nstr((got - ref) / ref, 3)}, rtol {rtol:g})"
+
+
+# ---------------------------------------------------------------- direct numerical solution of (ec1)
+def solve_ec1(R, xi_inner=None, tol=1e-10):
+    """Solve the NONLINEAR Eq. (ec1) for T with scipy.integrate.solve_bvp (no linearisation).
+
+    r^{1-D} (r^{D-1} kappa0 T^{1/2} T')' = xi T^{3/2}, xi = xi_inner on 0<r<=r_I, xi_F on r_I<r<=r0,
+    T'(0) = 0, T(r0) = T0, T and the flux kappa0 T^{1/2} T' continuous at r_I.
+
+    Scaled theta = T/T0, x = r/r0 (T0 drops out of (ec1)). Each region is mapped to s in [0, 1]
+    (inner x = a s, outer x = a + (1-a) s, a = r_I/r0), giving one 4-component system
+    y = (theta_in, q_in, theta_out, q_out), q = theta^{1/2} dtheta/dx, with the singular
+    term -(D-1) q_in / s handled by solve_bvp's S matrix. Returns a callable r -> T(r) [erg]
+    and the solve_bvp result.
+    """
+    import numpy as np
+    from scipy.integrate import solve_bvp
+
+    D = R.D
+    a = float(1 / R.r0_ratio)
+    xi_in = R.xi_I if xi_inner is None else xi_inner
+    b_in = float(xi_in * R.r0**2 / R.kappa0)
+    b_out = float(R.xi_F * R.r0**2 / R.kappa0)
+
+    def rhs(s, y):
+        th_i, q_i, th_o, q_o = y
+        th_i, th_o = np.maximum(th_i, 1e-300), np.maximum(th_o, 1e-300)
+        x_o = a + (1 - a) * s
+        return np.vstack([
+            a * q_i / np.sqrt(th_i),
+            a * b_in * th_i**1.5,                     # + S term -(D-1) q_i / s
+            (1 - a) * q_o / np.sqrt(th_o),
+            (1 - a) * (b_out * th_o**1.5 - (D - 1) / x_o * q_o),
+        ])
+
+    def bc(y0, y1):
+        return np.array([y0[1], y1[2] - 1.0, y1[0] - y0[2], y1[1] - y0[3]])
+
+    S = np.zeros((4, 4))
+    S[1, 1] = -(D - 1)
+    s = np.linspace(0.0, 1.0, 201)
+    y = np.vstack([np.ones_like(s), np.zeros_like(s), np.ones_like(s), np.zeros_like(s)])
+    res = solve_bvp(rhs, bc, s, y, S=S, tol=tol, bc_tol=1e-14, max_nodes=500000)
+    if res.status != 0:
+        raise RuntimeError(f"solve_bvp did not converge: {res.message}")
+    T0, rI, r0 = float(R.T0), float(R.r_I), float(R.r0)
+
+    def T(r):
+        r = np.atleast_1d(np.asarray(r, dtype=float))
+        out = np.empty_like(r)
+        inner = r <= rI
+        out[inner] = res.sol(r[inner] / rI)[0] if inner.any() else out[inner]
+        out[~inner] = res.sol((r[~inner] - rI) / (r0 - rI))[2] if (~inner).any() else out[~inner]
+        return T0 * out
+
+    return T, res
