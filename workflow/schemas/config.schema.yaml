@@ -1,0 +1,180 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Scenes of every figure (config/config.yaml). The ranges are those brazilnut.Scene
+  enforces (tests/workflow/test_workflow_config.py checks that they agree). A scene key
+  is a number or a non-empty list of numbers; the bounds below apply to numbers only and
+  so to a scalar and to every item of a list alike.
+type: object
+additionalProperties: false
+required: [fig1_profiles, fig2_tau, fig3_velocity, fig4_height, fig5_settling]
+properties:
+  fig1_profiles: {$ref: "#/$defs/figure"}
+  fig2_tau: {$ref: "#/$defs/figure"}
+  fig3_velocity: {$ref: "#/$defs/figure"}
+  fig4_height: {$ref: "#/$defs/figure"}
+  fig5_settling: {$ref: "#/$defs/figure"}
+
+$defs:
+  not_nan:
+    # YAML has .nan and JSON Schema's bounds cannot catch it: every comparison with NaN is
+    # false, so NaN passes them all. No real number is both <= 0 and > 0; NaN alone passes
+    # both, so only NaN matches the schema under "not" and fails here.
+    not: {type: number, maximum: 0, exclusiveMinimum: 0}
+  positive:
+    exclusiveMinimum: 0
+    maximum: 1.7976931348623157e+308   # finite: inf is above the largest float
+    $ref: "#/$defs/not_nan"
+
+  figure:
+    type: object
+    additionalProperties: false
+    required: [quantity, scene, field]
+    properties:
+      quantity:
+        description: "the quantity the evaluation job computes: profiles, tau, velocity, height or settling"
+        enum: [profiles, tau, velocity, height, settling]
+      scene: {$ref: "#/$defs/scene"}
+      field:
+        description: "a non-empty list of temperature fields: linearised, exact"
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [linearised, exact]}
+      expansion:
+        description: "a non-empty list of forms of C(nu): printed, corrected"
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [printed, corrected]}
+      t:
+        description: "times t [s]: {start, stop, num} with 0 <= start < stop < inf and num >= 2"
+        $ref: "#/$defs/range"
+        properties:
+          start: {minimum: 0}
+          stop: {exclusiveMinimum: 0}
+      r_points:
+        description: "points per temperature profile: an integer >= 2"
+        type: integer
+        minimum: 2
+      phi_c:
+        description: "a size ratio to mark on the plot: 0 < phi_c < inf"
+        type: number
+        $ref: "#/$defs/positive"
+    allOf:
+      - if: {properties: {quantity: {enum: [velocity, height]}}}
+        then: {required: [expansion, t]}
+      - if: {properties: {quantity: {const: settling}}}
+        then: {required: [expansion]}
+      - if: {properties: {quantity: {const: profiles}}}
+        then: {required: [r_points]}
+
+  range:
+    type: object
+    additionalProperties: false
+    required: [start, stop, num]
+    properties:
+      start: {type: number, $ref: "#/$defs/not_nan", maximum: 1.7976931348623157e+308}
+      stop: {type: number, $ref: "#/$defs/not_nan", maximum: 1.7976931348623157e+308}
+      num: {type: integer, minimum: 2}
+
+  scene:
+    description: "a scene: all ten Scene keys D, e, nu, phi, N, r0_ratio, r_F, rho, T0, g"
+    type: object
+    additionalProperties: false
+    required: [D, e, nu, phi, N, r0_ratio, r_F, rho, T0, g]
+    properties:
+      D:
+        description: "dimension D: 2 or 3"
+        type: [integer, array]
+        minimum: 2
+        maximum: 3
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 2, maximum: 3}
+      e:
+        description: "restitution coefficient e: 0 < e <= 1"
+        type: [number, array]
+        $ref: "#/$defs/e"
+        minItems: 1
+        items: {type: number, $ref: "#/$defs/e"}
+      nu:
+        description: >-
+          packing fraction nu: 0 < nu < close packing, pi/(2 sqrt 3) = 0.9068996821171089 for
+          D = 2 and pi/(3 sqrt 2) = 0.7404804896930610 for D = 3
+        type: [number, array]
+        $ref: "#/$defs/nu"
+        minItems: 1
+        items: {type: number, $ref: "#/$defs/nu"}
+      phi:
+        description: "size ratio phi = r_I/r_F: 0 < phi < inf; a number, a list or {start, stop, num}"
+        type: [number, array, object]
+        $ref: "#/$defs/phi"
+        minItems: 1
+        items: {type: number, $ref: "#/$defs/positive"}
+      N:
+        description: "number of small grains N: 0 < N < inf"
+        type: [number, array]
+        $ref: "#/$defs/positive"
+        minItems: 1
+        items: {type: number, $ref: "#/$defs/positive"}
+      r0_ratio:
+        description: "r0_ratio = r0/r_I: 1 < r0_ratio < inf"
+        type: [number, array]
+        $ref: "#/$defs/r0_ratio"
+        minItems: 1
+        items: {type: number, $ref: "#/$defs/r0_ratio"}
+      r_F:
+        description: "small-grain radius r_F [cm]: 0 < r_F < inf"
+        type: [number, array]
+        $ref: "#/$defs/positive"
+        minItems: 1
+        items: {type: number, $ref: "#/$defs/positive"}
+      rho:
+        description: "material density rho [g/cm^3]: 0 < rho < inf"
+        type: [number, array]
+        $ref: "#/$defs/positive"
+        minItems: 1
+        items: {type: number, $ref: "#/$defs/positive"}
+      T0:
+        description: "boundary granular temperature T0 [erg]: 0 < T0 < inf"
+        type: [number, array]
+        $ref: "#/$defs/positive"
+        minItems: 1
+        items: {type: number, $ref: "#/$defs/positive"}
+      g:
+        description: "gravity g [cm/s^2]: 0 < g < inf"
+        type: [number, array]
+        $ref: "#/$defs/positive"
+        minItems: 1
+        items: {type: number, $ref: "#/$defs/positive"}
+    allOf:
+      # nu below close packing in D = 3 as well, if any D of the scene is 3.
+      - if:
+          required: [D]
+          properties: {D: {anyOf: [{const: 3}, {type: array, contains: {const: 3}}]}}
+        then:
+          properties:
+            nu:
+              exclusiveMaximum: 0.7404804896930610
+              items: {exclusiveMaximum: 0.7404804896930610}
+
+  e:
+    exclusiveMinimum: 0
+    maximum: 1
+    $ref: "#/$defs/not_nan"
+  nu:
+    exclusiveMinimum: 0
+    exclusiveMaximum: 0.9068996821171089
+    $ref: "#/$defs/not_nan"
+  r0_ratio:
+    exclusiveMinimum: 1
+    maximum: 1.7976931348623157e+308
+    $ref: "#/$defs/not_nan"
+  phi:
+    $ref: "#/$defs/positive"
+    properties:
+      start: {description: "first value of the phi range: 0 < start < inf", type: number, $ref: "#/$defs/positive"}
+      stop: {description: "last value of the phi range: 0 < stop < inf", type: number, $ref: "#/$defs/positive"}
+      num: {description: "number of values of the phi range: an integer >= 2", type: integer, minimum: 2}
+    additionalProperties: false
+    required: [start, stop, num]
