@@ -1,0 +1,48 @@
+# brazilnut: every figure of Trujillo & Herrmann, Physica A 330 (2003) 519, from
+# config/config.yaml. `snakemake --cores all` builds them all, `... paper` the paper's five.
+# Stages: workflow/rules/evaluate.smk (results/*.csv), plot.smk (figures/*). See README.md.
+
+from pathlib import Path
+
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+
+
+check_config(config, "workflow/schemas/config.schema.yaml")
+
+
+include: "workflow/rules/evaluate.smk"
+include: "workflow/rules/plot.smk"
+
+
+report: "workflow/report/workflow.rst"
+
+
+PAPER = ["fig1_profiles", "fig2_tau", "fig3_velocity", "fig4_height", "fig5_settling"]
+OTHER = []  # figures beyond the paper's: `all` builds them, `paper` does not
+
+# Optional stages, included once they exist (issue 4: methods, speed and accuracy).
+if Path(workflow.basedir, "workflow/rules/methods.smk").exists():
+
+    include: "workflow/rules/methods.smk"
+
+    OTHER += ["speed_accuracy", "stability_map"]
+
+
+rule paper:
+    input:
+        expand("figures/{figure}.{ext}", figure=PAPER, ext=["png", "pdf", "csv"]),
+
+
+rule all:
+    default_target: True
+    input:
+        rules.paper.input,
+        expand("figures/{figure}.{ext}", figure=OTHER, ext=["png", "pdf", "csv"]),

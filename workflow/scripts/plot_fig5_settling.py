@@ -1,0 +1,22 @@
+"""Fig. 5: settling velocity u_s against phi, printed and corrected C(nu), Duran et al.'s phi_c marked."""
+
+from _common import label_scene, log_to, read_csv, save, start_figure, with_scene
+
+log_to(snakemake)
+scene = snakemake.params.scene
+table = with_scene(read_csv(snakemake.input.data), scene)
+fig, ax = start_figure(snakemake, figsize=(8.0, 6.0))
+expansion_style = {"printed": "-", "corrected": "--"}
+
+for i, (field, by_field) in enumerate(table.groupby("field", sort=False)):
+    for form, curve in by_field.groupby("expansion", sort=False):
+        ax.plot(curve["phi"], curve["u_s"], color=f"C{i}", linestyle=expansion_style.get(form, ":"),
+                label=f"{form} C($\\nu$), {field} field")
+phi_c = snakemake.params.phi_c
+ax.axvline(phi_c, color="0.3", linewidth=0.9, linestyle=":")
+ax.text(phi_c, 0.03, rf" Duran et al.: no rise below $\phi_c$ = {phi_c:g}", transform=ax.get_xaxis_transform(), fontsize=9)
+ax.set(yscale="log", xlabel=r"size ratio $\phi = r_I / r_F$", ylabel=r"settling velocity $u_s$ [cm/s]",
+       xlim=(table["phi"].min(), table["phi"].max()))
+ax.legend(loc="lower right")
+ax.set_title("Settling velocity (Fig. 5):\n" + label_scene(scene, ["D", "e", "nu", "N", "r0_ratio", "r_F", "rho", "T0", "g"]), fontsize=10)
+save(fig, table, snakemake)
