@@ -160,4 +160,5 @@ def test_temperature_difference_near_sign_change_at_equal_decay_rates(D, phi, e,
     mpref.assert_matches(bn.temperature_ratio(s, field=field), R.tau(field), RTOL, what=f"tau near crossing {kw}")
     if shift != 0.0:
         # the sign of DeltaT is the sign of lambda_F - lambda_I (more grains -> weaker intruder dissipation)
+        assert mp.sign(R.dT(field)) == np.sign(shift)
         assert np.sign(bn.temperature_difference(s, field=field)) == np.sign(shift)
