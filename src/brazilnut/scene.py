@@ -33,23 +33,32 @@ def _describe(value: np.ndarray, bad: np.ndarray) -> str:
     return f"{float(value[index])!r} (at index {index})"
 
 
-def _as_float_array(name: str, value) -> np.ndarray:
+def _allowed(name: str, D: int) -> str:
+    """The allowed range of a Scene field, as shown in error messages."""
+    if name == "e":
+        return "0 < e <= 1"
+    if name == "nu":
+        return f"0 < nu < {CLOSE_PACKING[D]:.6g} (close packing in D = {D})"
+    if name == "r0_ratio":
+        return "1 < r0_ratio < inf"
+    return f"0 < {name} < inf"
+
+
+def _as_float_array(name: str, value, D: int) -> np.ndarray:
     """Convert one Scene field to a float array, refusing non-numbers with a clear message."""
+    message = f"Scene: {name} = {value!r} is not a number; allowed range {_allowed(name, D)}"
     if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
-        raise ValueError(f"Scene: {name} = {value!r} is not a number")
+        raise ValueError(message)
     try:
-        arr = np.asarray(value, dtype=float)
+        return np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"Scene: {name} = {value!r} is not a number") from None
-    if arr.dtype.kind != "f":  # pragma: no cover - asarray(dtype=float) guarantees it
-        raise ValueError(f"Scene: {name} = {value!r} is not a number")
-    return arr
+        raise ValueError(message) from None
 
 
-def _check(name: str, arr: np.ndarray, ok: np.ndarray, allowed: str) -> None:
+def _check(name: str, arr: np.ndarray, ok: np.ndarray, D: int) -> None:
     bad = ~ok | np.isnan(arr)
     if np.any(bad):
-        raise ValueError(f"Scene: {name} = {_describe(arr, bad)} is outside the allowed range {allowed}")
+        raise ValueError(f"Scene: {name} = {_describe(arr, bad)} is outside the allowed range {_allowed(name, D)}")
 
 
 @dataclass(frozen=True)
@@ -104,17 +113,15 @@ class Scene:
         if isinstance(D, (bool, np.bool_)) or not isinstance(D, (int, np.integer, float, np.floating)) or D not in (2, 3):
             raise ValueError(f"Scene: D = {D!r} is outside the allowed values {{2, 3}}")
         object.__setattr__(self, "D", int(D))
-        values = {f.name: _as_float_array(f.name, getattr(self, f.name)) for f in fields(self) if f.name != "D"}
-        e = values["e"]
-        _check("e", e, (e > 0) & (e <= 1), "0 < e <= 1")
-        nu = values["nu"]
-        nu_max = CLOSE_PACKING[self.D]
-        _check("nu", nu, (nu > 0) & (nu < nu_max), f"0 < nu < {nu_max:.6g} (close packing in D = {self.D})")
+        D = self.D
+        values = {f.name: _as_float_array(f.name, getattr(self, f.name), D) for f in fields(self) if f.name != "D"}
+        e, nu, r0 = values["e"], values["nu"], values["r0_ratio"]
+        _check("e", e, (e > 0) & (e <= 1), D)
+        _check("nu", nu, (nu > 0) & (nu < CLOSE_PACKING[D]), D)
+        _check("r0_ratio", r0, np.isfinite(r0) & (r0 > 1), D)
         for name in ("phi", "N", "r_F", "rho", "T0", "g"):
             v = values[name]
-            _check(name, v, np.isfinite(v) & (v > 0), f"0 < {name} < inf")
-        r0 = values["r0_ratio"]
-        _check("r0_ratio", r0, np.isfinite(r0) & (r0 > 1), "1 < r0_ratio < inf")
+            _check(name, v, np.isfinite(v) & (v > 0), D)
         try:
             np.broadcast_shapes(*(v.shape for v in values.values()))
         except ValueError:

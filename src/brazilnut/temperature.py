@@ -44,6 +44,12 @@ def _scalar(x):
     return x[()] if x.ndim == 0 else x
 
 
+def _times_exp(T0, log_ratio):
+    """T0 * exp(log_ratio) without losing digits where exp(log_ratio) alone would be subnormal."""
+    with np.errstate(all="ignore"):
+        return np.where(log_ratio < -700.0, np.exp(log_ratio + np.log(T0)), T0 * np.exp(log_ratio))
+
+
 def decay_rates(scene: Scene, field: str = "linearised"):
     """(lambda_I, lambda_F) [1/cm] of Eq. (ind).
 
@@ -127,7 +133,7 @@ def temperature_difference(scene: Scene, field: str = "linearised", method: str 
     log_R, log_Ic, elastic = _log_centre_ratio(scene, field)
     y = p * log_R
     with np.errstate(all="ignore"):
-        dT = scene.T0 * np.sign(y) * np.exp(sp.log_abs_expm1(y) - p * log_Ic)
+        dT = np.sign(y) * _times_exp(scene.T0, sp.log_abs_expm1(y) - p * log_Ic)
         dT = np.where(y == 0, 0.0, dT)
     return _scalar(np.where(elastic, 0.0, dT))
 
@@ -173,6 +179,6 @@ def temperature_profiles(scene: Scene, r, field: str = "linearised", method: str
         log_T1 = p * np.where(inner, log_inner, log_outer)
         T0 = np.broadcast_to(scene.T0, log_T1.shape)
         elastic = lam_F == 0
-        T1 = np.where(elastic, T0, T0 * np.exp(log_T1))
-        T2 = np.where(elastic, T0, T0 * np.exp(log_T2))
+        T1 = np.where(elastic, T0, _times_exp(T0, log_T1))
+        T2 = np.where(elastic, T0, _times_exp(T0, log_T2))
     return _scalar(T1), _scalar(T2)
