@@ -213,3 +213,22 @@ def test_temperatures_just_above_float_underflow_stay_accurate(D, field, target,
     mpref.assert_matches(T1, R.T1(0, field), rtol, what=f"T1(0) {kw} {field}")
     mpref.assert_matches(bn.temperature_difference(s, field=field), R.dT(field), rtol, what=f"DeltaT {kw} {field}")
     mpref.assert_matches(bn.temperature_ratio(s, field=field), R.tau(field), rtol, what=f"tau {kw} {field}")
+
+
+@pytest.mark.parametrize("T0", [1e-300, 1e-200, 1e200, 1e300])
+@pytest.mark.parametrize("D", [2, 3])
+@pytest.mark.parametrize("field", FIELDS)
+def test_extreme_boundary_temperatures_keep_full_accuracy(T0, D, field):
+    # T scales with T0, alpha with 1/T0 and t0 with T0^{-1/2}: no intermediate may over/underflow
+    kw = dict(D=D, e=0.83, nu=0.34, phi=4.0, T0=T0)
+    s, R = bn.Scene(**kw), mpref.Ref(**kw)
+    mpref.assert_matches(bn.temperature_difference(s, field=field), R.dT(field), RTOL, what=f"DeltaT {kw} {field}")
+    T1, T2 = bn.temperature_profiles(s, np.array([0.0, float(R.r0)]), field=field)
+    mpref.assert_matches(T1[0], R.T1(0, field), RTOL, what="T1(0)")
+    mpref.assert_matches(T2[0], R.T2(0, field), RTOL, what="T2(0)")
+    mpref.assert_matches(T1[1], R.T0, RTOL, what="T1(r0)")
+    t = 0.5 * float(R.tau_r)
+    for form in FORMS:
+        mpref.assert_matches(bn.settling_velocity(s, field=field, expansion=form), R.u_s(field, form), RTOL,
+                             what=f"u_s {form}")
+        mpref.assert_matches(bn.height(s, t, field=field, expansion=form), R.z(t, field, form), RTOL, what="z")
