@@ -10,7 +10,6 @@ The functions take plain tables and dicts (tests/evidence/test_claims.py calls t
 the Snakemake entry point at the bottom is a few lines.
 """
 
-from __future__ import annotations
 
 import math
 from pathlib import Path

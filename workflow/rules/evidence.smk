@@ -1,0 +1,176 @@
+# Evidence stage (issue 5): what the replication can say about the paper's claims.
+#
+#   config evidence.<figure> -> results/<figure>.csv -> figures/<figure>.png|pdf|csv
+#       observation_threshold  apparent threshold phi vs observation time (Sec. V's argument)
+#       sensitivity            u_s vs phi, r0_ratio and N varied one at a time
+#       model_error            linearised vs exact field over (phi, e), D = 2 and 3
+#   figures/*.csv + data/ + library -> figures/claims.md (the claims table)
+#
+# Experimental data and their format: data/README.md (loaded and checked by
+# workflow/scripts/evidence_data.py). The paper's LaTeX source, when at hand
+# (config evidence.paper_tex), is an input of the claims job: its quotes are checked.
+
+EVIDENCE = config["evidence"]
+EVIDENCE_COMMON = "workflow/scripts/evidence_common.py"
+EVIDENCE_DATA = "workflow/scripts/evidence_data.py"
+EVIDENCE_SCHEMAS = [
+    "data/schemas/facts.schema.json",
+    "data/schemas/duran1994_points.schema.json",
+    "data/schemas/cooke1996_points.schema.json",
+]
+
+
+rule evidence_observation_threshold:
+    """Apparent threshold phi: the smallest phi >= 1 with z(t_obs) >= detection height."""
+    input:
+        LIBRARY,
+        common=COMMON,
+        evidence=EVIDENCE_COMMON,
+    output:
+        "results/observation_threshold.csv",
+    params:
+        block=EVIDENCE["observation_threshold"],
+    log:
+        "logs/evidence/observation_threshold.log",
+    conda:
+        ENV
+    script:
+        "../scripts/evidence_evaluate_threshold.py"
+
+
+rule evidence_sensitivity:
+    """u_s against phi with r0_ratio, then N, varied one at a time at the Fig. 5 scene."""
+    input:
+        LIBRARY,
+        common=COMMON,
+        evidence=EVIDENCE_COMMON,
+    output:
+        "results/sensitivity.csv",
+    params:
+        block=EVIDENCE["sensitivity"],
+    log:
+        "logs/evidence/sensitivity.log",
+    conda:
+        ENV
+    script:
+        "../scripts/evidence_evaluate_sensitivity.py"
+
+
+rule evidence_model_error:
+    """tau and u_s of the linearised against the exact field over (phi, e)."""
+    input:
+        LIBRARY,
+        common=COMMON,
+        evidence=EVIDENCE_COMMON,
+    output:
+        "results/model_error.csv",
+    params:
+        block=EVIDENCE["model_error"],
+    log:
+        "logs/evidence/model_error.log",
+    conda:
+        ENV
+    script:
+        "../scripts/evidence_evaluate_model_error.py"
+
+
+rule evidence_plot_observation_threshold:
+    input:
+        data="results/observation_threshold.csv",
+        style=STYLE,
+        common=COMMON,
+        evidence=EVIDENCE_COMMON,
+    output:
+        png=report("figures/observation_threshold.png", caption="../report/observation_threshold.rst", category="Evidence"),
+        pdf="figures/observation_threshold.pdf",
+        csv=report("figures/observation_threshold.csv", caption="../report/evidence_data.rst", category="Plotted data"),
+    params:
+        scene=EVIDENCE["observation_threshold"]["scene"],
+        phi_c=EVIDENCE["observation_threshold"]["phi_c"],
+        duran_observation_s=EVIDENCE["observation_threshold"]["duran_observation_s"],
+        detection=EVIDENCE["observation_threshold"]["detection"],
+    log:
+        "logs/evidence/plot_observation_threshold.log",
+    conda:
+        ENV
+    script:
+        "../scripts/evidence_plot_threshold.py"
+
+
+rule evidence_plot_sensitivity:
+    input:
+        data="results/sensitivity.csv",
+        style=STYLE,
+        common=COMMON,
+        evidence=EVIDENCE_COMMON,
+    output:
+        png=report("figures/sensitivity.png", caption="../report/sensitivity.rst", category="Evidence"),
+        pdf="figures/sensitivity.pdf",
+        csv=report("figures/sensitivity.csv", caption="../report/evidence_data.rst", category="Plotted data"),
+    params:
+        scene=EVIDENCE["sensitivity"]["scene"],
+        vary=EVIDENCE["sensitivity"]["vary"],
+    log:
+        "logs/evidence/plot_sensitivity.log",
+    conda:
+        ENV
+    script:
+        "../scripts/evidence_plot_sensitivity.py"
+
+
+rule evidence_plot_model_error:
+    input:
+        data="results/model_error.csv",
+        style=STYLE,
+        common=COMMON,
+        evidence=EVIDENCE_COMMON,
+    output:
+        png=report("figures/model_error.png", caption="../report/model_error.rst", category="Evidence"),
+        pdf="figures/model_error.pdf",
+        csv=report("figures/model_error.csv", caption="../report/evidence_data.rst", category="Plotted data"),
+    params:
+        scene=EVIDENCE["model_error"]["scene"],
+        contours=EVIDENCE["model_error"]["contours"],
+    log:
+        "logs/evidence/plot_model_error.log",
+    conda:
+        ENV
+    script:
+        "../scripts/evidence_plot_model_error.py"
+
+
+rule evidence_claims:
+    """figures/claims.md from the run's figure CSVs, the data files and the library."""
+    input:
+        LIBRARY,
+        EVIDENCE_SCHEMAS,
+        common=COMMON,
+        loader=EVIDENCE_DATA,
+        fig2_tau="figures/fig2_tau.csv",
+        fig4_height="figures/fig4_height.csv",
+        fig5_settling="figures/fig5_settling.csv",
+        observation_threshold="figures/observation_threshold.csv",
+        sensitivity="figures/sensitivity.csv",
+        model_error="figures/model_error.csv",
+        duran=EVIDENCE["data"]["duran"],
+        cooke=EVIDENCE["data"]["cooke"],
+        duran_facts=EVIDENCE["data"]["duran_facts"],
+        cooke_facts=EVIDENCE["data"]["cooke_facts"],
+        claims_quotes=EVIDENCE["data"]["claims_quotes"],
+        paper_tex=lambda w: [p for p in [EVIDENCE.get("paper_tex")] if p and Path(p).is_file()],
+    output:
+        report("figures/claims.md", caption="../report/claims.rst", category="Evidence"),
+    params:
+        block={
+            **EVIDENCE["claims"],
+            "threshold": {
+                "phi_c": EVIDENCE["observation_threshold"]["phi_c"],
+                "observation_s": EVIDENCE["observation_threshold"]["duran_observation_s"],
+            },
+        },
+    log:
+        "logs/evidence/claims.log",
+    conda:
+        ENV
+    script:
+        "../scripts/evidence_claims.py"
