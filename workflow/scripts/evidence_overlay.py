@@ -1,0 +1,43 @@
+"""Experimental points on the paper's Fig. 4 and Fig. 5 (issue 5), or a note that there are none.
+
+Called by plot_fig4_height.py and plot_fig5_settling.py with the path of the points CSV
+(data/README.md); the file is checked by evidence_data.load_points, so a malformed file
+stops the plot job with a message naming file, row and column.
+"""
+
+import numpy as np
+
+from evidence_data import load_points
+
+NOTE = dict(fontsize=8, color="0.35", ha="left", va="bottom")
+
+
+def _note(ax, text):
+    ax.text(0.02, 0.02, text, transform=ax.transAxes, **NOTE)
+
+
+def overlay_duran(ax, path):
+    """Duran et al.'s u_s against phi as black points with error bars; returns the number of points."""
+    points = load_points(path)
+    if len(points) == 0:
+        _note(ax, f"No experimental points: {path} has no rows (Duran et al.'s values are not available; data/README.md)")
+        return 0
+    err = points["u_err_cm_s"].to_numpy(float)
+    ax.errorbar(points["phi"], points["u_s_cm_s"], yerr=np.where(np.isnan(err), 0.0, err), fmt="o", color="k",
+                markersize=4, capsize=2, label=f"Duran et al. (1994), {len(points)} points ({path})")
+    return len(points)
+
+
+def overlay_cooke(ax, path, t_max=None):
+    """Cooke et al.'s z against t as black points (those with t <= t_max); returns the number plotted."""
+    points = load_points(path)
+    if t_max is not None:
+        points = points[points["t_s"] <= t_max]
+    if len(points) == 0:
+        _note(ax, f"No experimental points: {path} has no rows in this time range "
+                  "(Cooke et al.'s heights are not available; data/README.md)")
+        return 0
+    err = points["z_err_cm"].to_numpy(float)
+    ax.errorbar(points["t_s"], points["z_cm"], yerr=np.where(np.isnan(err), 0.0, err), fmt="o", color="k",
+                markersize=4, capsize=2, label=f"Cooke et al. (1996), {len(points)} points ({path})")
+    return len(points)
