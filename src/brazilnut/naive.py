@@ -110,3 +110,20 @@ def profiles(scene, r, field: str = "linearised"):
         T1 = T0 * f1**p
         T2 = T0 * f2**p
     return _out(T1), _out(T2)
+
+
+def height(scene, t, field: str = "linearised", expansion: str = "printed"):
+    """z(t) [cm] from Eq. (z) transcribed literally, z = u_s (t - tau_r (1 - exp(-t / tau_r))).
+
+    With the conventions of issue 2 (g restored, t0 phi -> tau_r = t0 phi^{D-1}) and
+    Delta T from this module's plain difference; the bracket cancels for t << tau_r
+    (relative error ~ eps tau_r^2 / t^2). Compare brazilnut.height.
+    """
+    from .motion import alpha, relaxation_time
+
+    t = np.asarray(t, dtype=float)
+    T1, T2 = centre_temperatures(scene, field)
+    tau_r = relaxation_time(scene)
+    with np.errstate(all="ignore"):
+        u_s = alpha(scene, expansion) * (T1 - T2) * scene.g * tau_r
+        return _out(u_s * (t - tau_r * (1.0 - np.exp(-t / tau_r))))
