@@ -1,0 +1,188 @@
+# Methods stage (issue 4): the closed form against the naive transcription and the
+# numerical solvers of brazilnut.numerics, as a speed/accuracy chart and a stability map.
+# Included by the Snakefile when this file exists; `all` builds both figures.
+#
+#   mpmath reference (cached; never reads the library):
+#       results/methods/reference_tau.csv, reference_z.csv    (chart scenes)
+#       results/methods/reference_map_D{D}.csv                 (map scenes)
+#   measurement (reads the library):
+#       results/methods/speed_accuracy.csv                     (timings: not byte-stable)
+#       results/methods/stability_map_D{D}.csv
+#   figures: figures/speed_accuracy.{png,pdf,csv}, figures/stability_map.{png,pdf,csv}
+#
+# The settings live here, not in config/config.yaml: they describe the benchmark, not a
+# scene of the paper. Every value reaches its job as params, so editing one reruns
+# exactly the jobs that read it. Budget: both figures in < 3 minutes on two cores.
+
+METHODS_SCENE = {  # Fig. 3 caption (aluminium, r_F = 0.1 cm, e = 0.83, nu = 0.34, ...)
+    "D": 2, "e": 0.83, "nu": 0.34, "phi": 4.0, "N": 5000.0, "r0_ratio": 2.0,
+    "r_F": 0.1, "rho": 2.7, "T0": 30.0e6, "g": 100.0,
+}
+
+SPEED = {
+    # the fixed set of scenes the chart's worst relative error is taken over: the paper's
+    # range (Fig. 2: e from 0.5 to 0.99, phi from 1 to 16; both D; both fields)
+    "scene": dict(METHODS_SCENE, D=[2, 3], e=[0.5, 0.83, 0.99], phi=[1.5, 4.0, 16.0]),
+    "field": ["linearised", "exact"],
+    # z(t) at t = tau_r * 10^k: short times (where z cancels) to long (z ~ u_s t)
+    "log10_t_over_tau_r": [-4.0, -3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0],
+    "tau": {  # method -> keyword -> values swept (closed forms take none)
+        "closed-form": {},
+        "closed-form-naive": {},
+        "bvp": {"tol": [1e-3, 1e-5, 1e-8]},
+        "shooting": {"rtol": [1e-4, 1e-7, 1e-10]},
+        "finite-difference": {"n": [100, 1000, 10000]},
+    },
+    "z": {
+        "closed-form": {},
+        "closed-form-naive": {},
+        "integrators": ["RK45", "DOP853", "LSODA", "Radau"],
+        "rtol": [1e-4, 1e-7, 1e-10],
+    },
+    "repeats": {"vectorised": 15, "iterative": 3, "ivp": 5},  # median of repeats
+    "batch": 10000,  # scenes per vectorised call of the closed forms (the scene set, tiled)
+}
+
+STABILITY = {
+    # Fig. 3 scene with N = 1e6, so that lambda_I < lambda_F over the whole grid
+    "scene": dict(METHODS_SCENE, N=1.0e6),
+    "field": ["linearised", "exact"],
+    "one_minus_e": {"start": 1e-12, "stop": 0.7, "num": 8},  # logarithmic
+    "phi": {"start": 1.1, "stop": 3000.0, "num": 8},          # logarithmic; >= 1000 (issue 4)
+    "ok_rtol": 1e-8,  # `ok` means a relative error <= ok_rtol against the reference
+    "methods": {  # the tightest setting of each iterative method; work capped, never hangs
+        "closed-form": {},
+        "closed-form-naive": {},
+        "bvp": {"tol": 1e-8, "max_nodes": 5000},
+        "shooting": {"rtol": 1e-12, "maxiter": 20},
+        "finite-difference": {"n": 4000, "maxiter": 30},
+    },
+}
+
+METHODS_DIMS = [2, 3]
+METHODS_REFERENCE = "workflow/scripts/mp_reference.py"
+METHODS_STATUS = "workflow/scripts/stability_map_status.py"
+
+
+rule methods_reference_speed:
+    """tau and z of the chart's scenes at 50 digits (mpmath): cached, re-plotting never recomputes it."""
+    input:
+        common=COMMON,
+        mp=METHODS_REFERENCE,
+    output:
+        tau="results/methods/reference_tau.csv",
+        z="results/methods/reference_z.csv",
+    params:
+        scene=SPEED["scene"],
+        field=SPEED["field"],
+        log10_t=SPEED["log10_t_over_tau_r"],
+    log:
+        "logs/methods/reference_speed.log",
+    conda:
+        ENV
+    script:
+        "../scripts/speed_accuracy_reference.py"
+
+
+rule methods_reference_map:
+    """Delta T on the stability map's grid for one D at 50 digits (mpmath): cached."""
+    input:
+        common=COMMON,
+        mp=METHODS_REFERENCE,
+    output:
+        "results/methods/reference_map_D{D}.csv",
+    wildcard_constraints:
+        D="2|3",
+    params:
+        scene=lambda w: dict(STABILITY["scene"], D=int(w.D)),
+        field=STABILITY["field"],
+        one_minus_e=STABILITY["one_minus_e"],
+        phi=STABILITY["phi"],
+    log:
+        "logs/methods/reference_map_D{D}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/stability_map_reference.py"
+
+
+rule speed_accuracy_measure:
+    """Seconds per scene and worst relative error of every method and setting (timings vary)."""
+    input:
+        LIBRARY,
+        common=COMMON,
+        tau="results/methods/reference_tau.csv",
+        z="results/methods/reference_z.csv",
+    output:
+        "results/methods/speed_accuracy.csv",
+    params:
+        tau=SPEED["tau"],
+        z=SPEED["z"],
+        repeats=SPEED["repeats"],
+        batch=SPEED["batch"],
+    threads: workflow.cores  # alone on the machine while it times
+    log:
+        "logs/methods/speed_accuracy_measure.log",
+    conda:
+        ENV
+    script:
+        "../scripts/speed_accuracy_measure.py"
+
+
+rule stability_map_solve:
+    """Every method at every point of one D's grid: status ok / inaccurate / failed."""
+    input:
+        LIBRARY,
+        common=COMMON,
+        status=METHODS_STATUS,
+        reference="results/methods/reference_map_D{D}.csv",
+    output:
+        "results/methods/stability_map_D{D}.csv",
+    wildcard_constraints:
+        D="2|3",
+    params:
+        methods=STABILITY["methods"],
+        ok_rtol=STABILITY["ok_rtol"],
+    log:
+        "logs/methods/stability_map_D{D}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/stability_map_solve.py"
+
+
+rule plot_speed_accuracy:
+    input:
+        data="results/methods/speed_accuracy.csv",
+        style=STYLE,
+        common=COMMON,
+    output:
+        png=report("figures/speed_accuracy.png", caption="../report/speed_accuracy.rst", category="Methods"),
+        pdf="figures/speed_accuracy.pdf",
+        csv=report("figures/speed_accuracy.csv", caption="../report/speed_accuracy.rst", category="Methods"),
+    log:
+        "logs/plot/speed_accuracy.log",
+    conda:
+        ENV
+    script:
+        "../scripts/speed_accuracy_plot.py"
+
+
+rule plot_stability_map:
+    input:
+        data=expand("results/methods/stability_map_D{D}.csv", D=METHODS_DIMS),
+        style=STYLE,
+        common=COMMON,
+    output:
+        png=report("figures/stability_map.png", caption="../report/stability_map.rst", category="Methods"),
+        pdf="figures/stability_map.pdf",
+        csv=report("figures/stability_map.csv", caption="../report/stability_map.rst", category="Methods"),
+    params:
+        ok_rtol=STABILITY["ok_rtol"],
+        methods=STABILITY["methods"],
+    log:
+        "logs/plot/stability_map.log",
+    conda:
+        ENV
+    script:
+        "../scripts/stability_map_plot.py"

@@ -1,0 +1,28 @@
+"""50-digit tau and z(t) of the speed/accuracy chart's scenes (mpmath; never reads brazilnut)."""
+
+import itertools
+
+import numpy as np
+import pandas as pd
+
+from _common import SCENE_KEYS, grid, log_to, write_csv
+from mp_reference import Scene, as_columns
+
+log_to(snakemake)
+p = snakemake.params
+scenes = grid(p.scene, field=p.field)
+print(f"{len(scenes)} (scene, field) pairs; tau and z at t / tau_r = 10^{p.log10_t}", file=__import__("sys").stderr)
+
+tau_rows, z_rows = [], []
+for i, row in scenes.iterrows():
+    ref = Scene(**{k: row[k] for k in SCENE_KEYS})
+    field = row["field"]
+    tau_rows.append({**row.to_dict(), **as_columns(ref.temperature_ratio(field))})
+    tau_r = float(ref.relaxation_time())
+    for k in p.log10_t:
+        t = tau_r * 10.0**k  # the float64 time is the exact input of the reference
+        z_rows.append({**row.to_dict(), "expansion": "printed", "t": t, **as_columns(ref.height(t, field))})
+    print(f"  reference {i + 1}/{len(scenes)}", file=__import__("sys").stderr, flush=True)
+
+write_csv(pd.DataFrame(tau_rows), snakemake.output.tau)
+write_csv(pd.DataFrame(z_rows), snakemake.output.z)
