@@ -48,7 +48,9 @@ STABILITY = {
     "scene": dict(METHODS_SCENE, N=1.0e6),
     "field": ["linearised", "exact"],
     "one_minus_e": {"start": 1e-12, "stop": 0.7, "num": 8},  # logarithmic
-    "phi": {"start": 1.1, "stop": 3000.0, "num": 8},          # logarithmic; >= 1000 (issue 4)
+    "phi": {"start": 1.1, "stop": 2000.0, "num": 8},          # logarithmic; >= 1000 (issue 4)
+    # phi_max = 2000: in 3D xi_I / xi_F ~ (phi/2)^2 / (sqrt(2) N) reaches 1 (lambda_I = lambda_F,
+    # Delta T changes sign) at phi ~ 2380 for N = 1e6; beyond it the premise lambda_I < lambda_F fails
     "ok_rtol": 1e-8,  # `ok` means a relative error <= ok_rtol against the reference
     "methods": {  # the tightest setting of each iterative method; work capped, never hangs
         "closed-form": {},
