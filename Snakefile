@@ -36,6 +36,11 @@ if Path(workflow.basedir, "workflow/rules/methods.smk").exists():
     OTHER += ["speed_accuracy", "stability_map"]
 
 
+localrules:
+    paper,
+    all,
+
+
 rule paper:
     input:
         expand("figures/{figure}.{ext}", figure=PAPER, ext=["png", "pdf", "csv"]),

@@ -100,7 +100,7 @@ $defs:
       nu:
         description: >-
           packing fraction nu: 0 < nu < close packing, pi/(2 sqrt 3) = 0.9068996821171089 for
-          D = 2 and pi/(3 sqrt 2) = 0.7404804896930610 for D = 3
+          D = 2 and pi/(3 sqrt 2) = 0.7404804896930609 for D = 3
         type: [number, array]
         $ref: "#/$defs/nu"
         minItems: 1
@@ -155,8 +155,8 @@ $defs:
         then:
           properties:
             nu:
-              exclusiveMaximum: 0.7404804896930610
-              items: {exclusiveMaximum: 0.7404804896930610}
+              exclusiveMaximum: 0.7404804896930609
+              items: {exclusiveMaximum: 0.7404804896930609}
 
   e:
     exclusiveMinimum: 0

@@ -63,7 +63,8 @@ def write_csv(table, path):
 
 
 def read_csv(path):
-    return pd.read_csv(path, float_precision="round_trip")
+    """A CSV written by write_csv, every float back bit for bit (pandas >= 3 parses floats exactly)."""
+    return pd.read_csv(path)
 
 
 def with_scene(table, scene):
@@ -92,6 +93,9 @@ def start_figure(snakemake, **subplots):
 
 def save(fig, table, snakemake):
     """Write the figure's PNG, PDF and CSV byte for byte reproducibly."""
+    # Lay the figure out once: the layout engine would otherwise rerun for every save.
+    fig.get_layout_engine().execute(fig)
+    fig.set_layout_engine("none")
     fig.savefig(snakemake.output.png, metadata=PNG_METADATA)
     fig.savefig(snakemake.output.pdf, metadata=PDF_METADATA)
     write_csv(table, snakemake.output.csv)
