@@ -1,0 +1,27 @@
+# `make` builds every figure; `make test` runs every test. Both create .venv on first use
+# (pinned versions from requirements.lock, then this package in editable mode).
+
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+# Newer than the lock and pyproject.toml while .venv is up to date: nothing to reinstall.
+STAMP := $(VENV)/.installed
+
+.PHONY: all test lock
+all: $(STAMP)
+	$(BIN)/snakemake --cores all
+
+test: $(STAMP)
+	$(BIN)/python -m pytest tests -q
+
+$(STAMP): requirements.lock pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.lock
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps -e .
+	touch $@
+
+# Rewrite the lock from the current .venv (after installing or upgrading something in it).
+lock:
+	{ sed -n '1,2p' requirements.lock; $(BIN)/python -m pip freeze --all --exclude-editable \
+	  | grep -v -i -e '^pip==' -e '^brazilnut' -e '^#'; } > requirements.lock.new
+	mv requirements.lock.new requirements.lock
