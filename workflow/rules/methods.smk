@@ -122,7 +122,7 @@ rule speed_accuracy_measure:
         z=SPEED["z"],
         repeats=SPEED["repeats"],
         batch=SPEED["batch"],
-    threads: workflow.cores  # alone on the machine while it times
+    threads: 1024  # capped at --cores: the job runs alone while it times (workflow.cores breaks --report)
     log:
         "logs/methods/speed_accuracy_measure.log",
     conda:
