@@ -27,13 +27,23 @@ report: "workflow/report/workflow.rst"
 
 PAPER = ["fig1_profiles", "fig2_tau", "fig3_velocity", "fig4_height", "fig5_settling"]
 OTHER = []  # figures beyond the paper's: `all` builds them, `paper` does not
+EXTRA = []  # other files `all` builds
 
-# Optional stages, included once they exist (issue 4: methods, speed and accuracy).
+# Optional stages, included once they exist; their figure names are fixed by their issues.
+# Issue 4, methods: speed/accuracy chart and stability map (settings in methods.smk).
 if Path(workflow.basedir, "workflow/rules/methods.smk").exists():
 
     include: "workflow/rules/methods.smk"
 
     OTHER += ["speed_accuracy", "stability_map"]
+
+# Issue 5, evidence: enabled by its block `evidence:` in the config.
+if Path(workflow.basedir, "workflow/rules/evidence.smk").exists() and "evidence" in config:
+
+    include: "workflow/rules/evidence.smk"
+
+    OTHER += ["observation_threshold", "sensitivity", "model_error"]
+    EXTRA += ["figures/claims.md"]
 
 
 localrules:
@@ -51,3 +61,4 @@ rule all:
     input:
         rules.paper.input,
         expand("figures/{figure}.{ext}", figure=OTHER, ext=["png", "pdf", "csv"]),
+        EXTRA,

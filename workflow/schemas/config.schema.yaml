@@ -13,6 +13,9 @@ properties:
   fig3_velocity: {$ref: "#/$defs/figure"}
   fig4_height: {$ref: "#/$defs/figure"}
   fig5_settling: {$ref: "#/$defs/figure"}
+  evidence:
+    description: "the settings of the evidence stage (workflow/rules/evidence.smk, issue 5)"
+    type: object
 
 $defs:
   not_nan:

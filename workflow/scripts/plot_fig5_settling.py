@@ -5,7 +5,7 @@ from _common import label_scene, log_to, read_csv, save, start_figure, with_scen
 log_to(snakemake)
 scene = snakemake.params.scene
 table = with_scene(read_csv(snakemake.input.data), scene)
-fig, ax = start_figure(snakemake, figsize=(8.0, 6.0))
+fig, ax = start_figure(snakemake, figsize=(9.0, 6.0))
 expansion_style = {"printed": "-", "corrected": "--"}
 
 for i, (field, by_field) in enumerate(table.groupby("field", sort=False)):
