@@ -95,3 +95,84 @@ fig5_settling:
   field: [linearised]
   expansion: [printed, corrected]
   phi_c: 3.3             # Duran et al.'s size threshold, marked on the plot (Sec. V)
+
+# Evidence (issue 5; workflow/rules/evidence.smk): the threshold argument, sensitivity,
+# model error and the claims table figures/claims.md. Experimental data: data/README.md.
+evidence:
+  data:
+    duran: data/duran1994_points.csv          # Fig. 5 points (Ref. [5]): ship empty, none available
+    cooke: data/cooke1996_points.csv          # Fig. 4 inset (Ref. [6], their Fig. 3): ship empty
+    duran_facts: data/duran1994_facts.yaml    # what the paper's text states, quoted
+    cooke_facts: data/cooke1996_facts.yaml
+    claims_quotes: data/paper_claims.yaml     # the paper's words of each claims-table row
+  paper_tex: ../shared/paper/trujillo-herrmann-2003.tex  # quotes are checked against it when it exists
+
+  observation_threshold:
+    scene:                 # Fig. 5 caption: aluminium, r_F = 0.75 cm, e = 0.85, nu = 0.25,
+      D: 2                 #   N = 5e3, g = 100 cm/s^2, r0 = 2 r_I, T0 = 126e6 erg (the scene of
+      e: 0.85              #   Duran et al.'s comparison); D = 2 as the experiment
+      nu: 0.25
+      phi: {start: 1.0, stop: 20.0, num: 256}  # searched interval: phi >= 1 (an intruder is at
+      N: 5000.0                                #   least a grain) up to stop; num log-spaced scan points
+      r0_ratio: 2.0        # r0 = 2 r_I
+      r_F: 0.75            # cm
+      rho: 2.7             # g/cm^3, aluminium
+      T0: 126.0e+6         # erg
+      g: 100.0             # cm/s^2
+    field: [linearised, exact]
+    expansion: [printed, corrected]
+    observation_s: {start: 60.0, stop: 36000.0, num: 61}  # s, log-spaced: 1 minute to 10 hours
+    detection:             # assumed: the paper does not say how large a rise Duran et al. could see
+      cm: [1.0]
+      grain_diameters: [1.0]   # one grain diameter = 2 r_F
+    phi_c: 3.3             # Duran et al.'s threshold (Sec. V; data/duran1994_facts.yaml)
+    duran_observation_s: 3600.0  # "not ... any upward motion after one hour" (Sec. V); added to the times
+
+  sensitivity:
+    scene:                 # Fig. 5 caption (as above); r0_ratio and N are the values the other
+      D: 2                 #   sweep holds fixed
+      e: 0.85
+      nu: 0.25
+      phi: {start: 1.0, stop: 16.0, num: 151}
+      N: 5000.0            # the paper's N = 5e3
+      r0_ratio: 2.0        # the paper's r0 = 2 r_I
+      r_F: 0.75
+      rho: 2.7
+      T0: 126.0e+6
+      g: 100.0
+    vary:                  # one at a time: r0_ratio at the scene's N, then N at its r0_ratio
+      r0_ratio: [1.5, 2.0, 3.0, 5.0]
+      N: [1000.0, 5000.0, 20000.0, 100000.0]
+    field: [linearised]
+    expansion: [printed, corrected]
+
+  model_error:
+    scene:                 # Fig. 3 caption values (those of fig2_tau), e and phi swept, both D
+      D: [2, 3]
+      e: {start: 0.3, stop: 0.99, num: 70}
+      nu: 0.34
+      phi: {start: 1.0, stop: 16.0, num: 76}
+      N: 5000.0
+      r0_ratio: 2.0
+      r_F: 0.1
+      rho: 2.7
+      T0: 30.0e+6
+      g: 100.0
+    expansion: [printed]   # u_s_rel_diff does not depend on C(nu)
+    contours: [0.01, 0.1]  # 1 % and 10 %
+
+  claims:                  # thresholds of the verdicts (each printed in the table with its criterion)
+    near_unity: 0.05                 # "very close to unity": |tau - 1| <= 0.05
+    elastic_limit_e: [0.9, 0.99, 0.999, 0.9999, 0.99999, 0.999999, 1.0]
+    elastic_limit_tolerance: 1.0e-4  # tau - 1 at the last e < 1
+    dilute_nu: 1.0e-8                # nu -> 0 of C(nu)
+    dilute_tolerance: 1.0e-6
+    linearisation_tolerance: 0.1     # |u_s lin / exact - 1| <= 10 %
+    phi_peak_search_max: 60.0        # where u_s peaks, searched on 1 <= phi <= this
+    order_of_magnitude_decades: 1.0  # |log10(z_model / z_measured)| (Cooke)
+    fit_chi2_max: 2.0                # "fits well": chi^2 / n with error bars ...
+    fit_rel_rms_max: 0.3             # ... or rms relative deviation without
+    close_to_zero_grain_diameters: 1.0  # "very close to zero": z(60 s) < one grain diameter
+    threshold_tolerance: 0.2         # apparent threshold at duran_observation_s within 20 % of phi_c
+    alpha_dT_small: 0.1              # beyond this, the first order of Eq. (vol) is off
+    sensitivity_phi: [4.0, 8.0, 16.0]  # phi at which the sensitivity summary compares u_s

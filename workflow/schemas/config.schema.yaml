@@ -13,9 +13,7 @@ properties:
   fig3_velocity: {$ref: "#/$defs/figure"}
   fig4_height: {$ref: "#/$defs/figure"}
   fig5_settling: {$ref: "#/$defs/figure"}
-  evidence:
-    description: "the settings of the evidence stage (workflow/rules/evidence.smk, issue 5)"
-    type: object
+  evidence: {$ref: "#/$defs/evidence"}
 
 $defs:
   not_nan:
@@ -181,3 +179,175 @@ $defs:
       num: {description: "number of values of the phi range: an integer >= 2", type: integer, minimum: 2}
     additionalProperties: false
     required: [start, stop, num]
+
+  # ---- evidence (issue 5; workflow/rules/evidence.smk) -------------------------------
+  evidence:
+    description: "the evidence figures and the claims table (issue 5)"
+    type: object
+    additionalProperties: false
+    required: [data, paper_tex, observation_threshold, sensitivity, model_error, claims]
+    properties:
+      data:
+        description: "paths of the experimental data files (data/README.md)"
+        type: object
+        additionalProperties: false
+        required: [duran, cooke, duran_facts, cooke_facts, claims_quotes]
+        properties:
+          duran: {description: "Duran et al.'s points CSV", type: string, minLength: 1}
+          cooke: {description: "Cooke et al.'s points CSV", type: string, minLength: 1}
+          duran_facts: {description: "facts YAML of Duran et al.", type: string, minLength: 1}
+          cooke_facts: {description: "facts YAML of Cooke et al.", type: string, minLength: 1}
+          claims_quotes: {description: "the paper's words of each claim (YAML)", type: string, minLength: 1}
+      paper_tex:
+        description: "path of the paper's LaTeX source; the quotes are checked against it when the file exists"
+        type: string
+      observation_threshold:
+        type: object
+        additionalProperties: false
+        required: [scene, field, expansion, observation_s, detection, phi_c, duran_observation_s]
+        properties:
+          scene:
+            $ref: "#/$defs/evidence_scene"
+            properties:
+              phi:
+                description: "the search interval of phi: {start: 1.0, stop, num} with 1 < stop < inf and num >= 2 scan points"
+                type: object
+                additionalProperties: false
+                required: [start, stop, num]
+                properties:
+                  start: {const: 1.0}
+                  stop: {type: number, exclusiveMinimum: 1, maximum: 1.7976931348623157e+308}
+                  num: {type: integer, minimum: 2}
+          field: {$ref: "#/$defs/evidence_fields"}
+          expansion: {$ref: "#/$defs/evidence_expansions"}
+          observation_s:
+            description: "observation times [s]: {start, stop, num}, num log-spaced values, 0 < start < stop < inf"
+            $ref: "#/$defs/range"
+            properties:
+              start: {exclusiveMinimum: 0}
+              stop: {exclusiveMinimum: 0}
+          detection:
+            description: "detection heights: {cm: [...], grain_diameters: [...]}, each value > 0"
+            type: object
+            additionalProperties: false
+            minProperties: 1
+            properties:
+              cm: {type: array, minItems: 1, items: {type: number, $ref: "#/$defs/positive"}}
+              grain_diameters: {type: array, minItems: 1, items: {type: number, $ref: "#/$defs/positive"}}
+          phi_c:
+            description: "Duran et al.'s threshold to mark: 0 < phi_c < inf"
+            type: number
+            $ref: "#/$defs/positive"
+          duran_observation_s:
+            description: "Duran et al.'s observation time [s] (one hour): 0 < t < inf"
+            type: number
+            $ref: "#/$defs/positive"
+      sensitivity:
+        type: object
+        additionalProperties: false
+        required: [scene, vary, field, expansion]
+        properties:
+          scene:
+            $ref: "#/$defs/evidence_scene"
+            properties:
+              phi:
+                description: "size ratios phi: a list or {start, stop, num}, every value > 0"
+                type: [array, object]
+                $ref: "#/$defs/phi"
+                minItems: 1
+                items: {type: number, $ref: "#/$defs/positive"}
+          vary:
+            description: "the choices varied one at a time: {r0_ratio: [values > 1], N: [values > 0]}"
+            type: object
+            additionalProperties: false
+            minProperties: 1
+            properties:
+              r0_ratio: {type: array, minItems: 1, items: {type: number, $ref: "#/$defs/r0_ratio"}}
+              N: {type: array, minItems: 1, items: {type: number, $ref: "#/$defs/positive"}}
+          field: {$ref: "#/$defs/evidence_fields"}
+          expansion: {$ref: "#/$defs/evidence_expansions"}
+      model_error:
+        type: object
+        additionalProperties: false
+        required: [scene, expansion, contours]
+        properties:
+          scene: {$ref: "#/$defs/evidence_sweep_scene"}
+          expansion: {$ref: "#/$defs/evidence_expansions"}
+          contours:
+            description: "relative differences to draw as contours: a list of numbers > 0"
+            type: array
+            minItems: 1
+            items: {type: number, $ref: "#/$defs/positive"}
+      claims:
+        description: "thresholds of the claims table's criteria (each printed next to its criterion)"
+        type: object
+        additionalProperties: false
+        required: [near_unity, elastic_limit_e, elastic_limit_tolerance, dilute_nu, dilute_tolerance,
+                   linearisation_tolerance, phi_peak_search_max, order_of_magnitude_decades, fit_chi2_max,
+                   fit_rel_rms_max, close_to_zero_grain_diameters, threshold_tolerance, alpha_dT_small,
+                   sensitivity_phi]
+        properties:
+          near_unity: {type: number, $ref: "#/$defs/positive"}
+          elastic_limit_e: {type: array, minItems: 2, items: {type: number, $ref: "#/$defs/e"}}
+          elastic_limit_tolerance: {type: number, $ref: "#/$defs/positive"}
+          dilute_nu: {type: number, $ref: "#/$defs/nu", maximum: 0.7404804896930610}
+          dilute_tolerance: {type: number, $ref: "#/$defs/positive"}
+          linearisation_tolerance: {type: number, $ref: "#/$defs/positive"}
+          phi_peak_search_max: {type: number, exclusiveMinimum: 1, maximum: 1.7976931348623157e+308}
+          order_of_magnitude_decades: {type: number, $ref: "#/$defs/positive"}
+          fit_chi2_max: {type: number, $ref: "#/$defs/positive"}
+          fit_rel_rms_max: {type: number, $ref: "#/$defs/positive"}
+          close_to_zero_grain_diameters: {type: number, $ref: "#/$defs/positive"}
+          threshold_tolerance: {type: number, $ref: "#/$defs/positive"}
+          alpha_dT_small: {type: number, $ref: "#/$defs/positive"}
+          sensitivity_phi: {type: array, minItems: 1, items: {type: number, $ref: "#/$defs/positive"}}
+  evidence_scene:
+    description: "a scene of one value per key (phi aside): all ten Scene keys"
+    $ref: "#/$defs/scene"
+    properties:
+      D: {description: "dimension D: 2 or 3, a single value", type: integer}
+      e: {description: "restitution coefficient e: a single number, 0 < e <= 1", type: number}
+      nu: {description: "packing fraction nu: a single number below close packing", type: number}
+      N: {description: "number of small grains N: a single number, 0 < N < inf", type: number}
+      r0_ratio: {description: "r0_ratio = r0/r_I: a single number, 1 < r0_ratio < inf", type: number}
+      r_F: {description: "small-grain radius r_F [cm]: a single number, 0 < r_F < inf", type: number}
+      rho: {description: "material density rho [g/cm^3]: a single number, 0 < rho < inf", type: number}
+      T0: {description: "boundary granular temperature T0 [erg]: a single number, 0 < T0 < inf", type: number}
+      g: {description: "gravity g [cm/s^2]: a single number, 0 < g < inf", type: number}
+  evidence_fields:
+    description: "a non-empty list of temperature fields: linearised, exact"
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {enum: [linearised, exact]}
+  evidence_expansions:
+    description: "a non-empty list of forms of C(nu): printed, corrected"
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {enum: [printed, corrected]}
+  evidence_sweep_scene:
+    description: "a scene: all ten Scene keys; e, like phi, may also be a range {start, stop, num}"
+    type: object
+    additionalProperties: false
+    required: [D, e, nu, phi, N, r0_ratio, r_F, rho, T0, g]
+    properties:
+      D: {$ref: "#/$defs/scene/properties/D"}
+      e:
+        description: "restitution coefficient e: 0 < e <= 1; a number, a list or {start, stop, num}"
+        anyOf:
+          - {$ref: "#/$defs/scene/properties/e"}
+          - $ref: "#/$defs/range"
+            properties:
+              start: {$ref: "#/$defs/e"}
+              stop: {$ref: "#/$defs/e"}
+      nu: {$ref: "#/$defs/scene/properties/nu"}
+      phi: {$ref: "#/$defs/scene/properties/phi"}
+      N: {$ref: "#/$defs/scene/properties/N"}
+      r0_ratio: {$ref: "#/$defs/scene/properties/r0_ratio"}
+      r_F: {$ref: "#/$defs/scene/properties/r_F"}
+      rho: {$ref: "#/$defs/scene/properties/rho"}
+      T0: {$ref: "#/$defs/scene/properties/T0"}
+      g: {$ref: "#/$defs/scene/properties/g"}
+    allOf:
+      - {$ref: "#/$defs/scene/allOf/0"}
