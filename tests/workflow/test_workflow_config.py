@@ -8,7 +8,7 @@ import pytest
 import yaml
 
 from brazilnut import Scene
-from workflow_helpers import ROOT, copy_workflow, snakemake
+from workflow_helpers import PAPER, ROOT, copy_workflow, snakemake
 
 SCHEMA = yaml.safe_load((ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text())
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
@@ -81,8 +81,13 @@ def test_good_override_from_the_command_line_is_read_as_a_number(tree):
 
 def test_committed_config_states_all_ten_keys_of_every_scene():
     jsonschema.validate(CONFIG, SCHEMA)
-    for figure, block in CONFIG.items():
-        assert list(block["scene"]) == ["D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g"], figure
+    scenes = {name: block["scene"] for name, block in CONFIG.items() if "scene" in block}
+    # the evidence stage (issue 5) keeps its scenes one level down, under evidence.<figure>
+    scenes.update({f"evidence.{name}": block["scene"] for name, block in CONFIG.get("evidence", {}).items()
+                   if isinstance(block, dict) and "scene" in block})
+    assert set(PAPER) <= set(scenes)
+    for figure, scene in scenes.items():
+        assert list(scene) == ["D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g"], figure
 
 
 # The schema's ranges are the ones Scene enforces: probe each key at and around its bounds.
