@@ -390,7 +390,7 @@ def _shooting_problem(pr, opts, dense=False):
     y0 = math.exp(x)
     if not dense:
         return y0, None
-    y_end, (r_s, pieces) = _shoot_one(pr, y0, rtol, integrator, True)
+    _, (r_s, pieces) = _shoot_one(pr, y0, rtol, integrator, True)
     return y0, (r_s, pieces)
 
 
@@ -493,7 +493,7 @@ def _fd_problem(pr, r, n_in, opts):
     guess = _Problem(pr.D, "linearised", math.sqrt(1.5 * pr.c_in), math.sqrt(1.5 * pr.c_out), pr.r_I, pr.r0)
     y = _fd_problem(guess, r, n_in, opts) ** (2.0 / 3.0)
     tol = float(opts["tol"])
-    for it in range(int(opts["maxiter"])):
+    for _ in range(int(opts["maxiter"])):
         R, J = residual_and_jacobian(y)
         delta = solve(J, -R)
         if not np.all(np.isfinite(delta)):

@@ -1,8 +1,7 @@
 """50-digit tau and z(t) of the speed/accuracy chart's scenes (mpmath; never reads brazilnut)."""
 
-import itertools
+import sys
 
-import numpy as np
 import pandas as pd
 
 from _common import SCENE_KEYS, grid, log_to, write_csv
@@ -11,7 +10,7 @@ from mp_reference import Scene, as_columns
 log_to(snakemake)
 p = snakemake.params
 scenes = grid(p.scene, field=p.field)
-print(f"{len(scenes)} (scene, field) pairs; tau and z at t / tau_r = 10^{p.log10_t}", file=__import__("sys").stderr)
+print(f"{len(scenes)} (scene, field) pairs; tau and z at t / tau_r = 10^{p.log10_t}", file=sys.stderr)
 
 tau_rows, z_rows = [], []
 for i, row in scenes.iterrows():
@@ -22,7 +21,7 @@ for i, row in scenes.iterrows():
     for k in p.log10_t:
         t = tau_r * 10.0**k  # the float64 time is the exact input of the reference
         z_rows.append({**row.to_dict(), "expansion": "printed", "t": t, **as_columns(ref.height(t, field))})
-    print(f"  reference {i + 1}/{len(scenes)}", file=__import__("sys").stderr, flush=True)
+    print(f"  reference {i + 1}/{len(scenes)}", file=sys.stderr, flush=True)
 
 write_csv(pd.DataFrame(tau_rows), snakemake.output.tau)
 write_csv(pd.DataFrame(z_rows), snakemake.output.z)

@@ -32,12 +32,12 @@ out = []
 for method, options in p.methods.items():
     start = time.perf_counter()
     for field, rows in ref.groupby("field", sort=False):
-        if method.startswith("closed-form"):
+        if method.startswith("closed-form"):  # vectorised: the whole grid of this field in one call
             values = np.asarray(temperature_difference(scene_of(rows), field, method=method), float)
             values = list(np.broadcast_to(values, len(rows)))
         else:
             values = []
-            for i, (_, row) in enumerate(rows.iterrows()):
+            for _, row in rows.iterrows():
                 try:
                     scene = Scene(D=D, **{k: float(row[k]) for k in SCENE_KEYS if k != "D"})
                     v = float(temperature_difference(scene, field, method=method, **options))
