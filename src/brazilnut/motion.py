@@ -62,7 +62,8 @@ def settling_velocity(scene: Scene, field: str = "linearised", expansion: str = 
                    * relaxation_time(scene))
 
 
-def _check_time(t):
+def check_time(t):
+    """t as a float array; ValueError unless every t is finite and >= 0 [s]."""
     t = np.asarray(t, dtype=float)
     bad = ~(np.isfinite(t) & (t >= 0))
     if np.any(bad):
@@ -73,7 +74,7 @@ def _check_time(t):
 
 def rise_velocity(scene: Scene, t, field: str = "linearised", expansion: str = "printed"):
     """u(t) = u_s (1 - exp(-t / tau_r)) [cm/s], Eq. (u); t [s] broadcasts against the scene."""
-    t = _check_time(t)
+    t = check_time(t)
     u_s = settling_velocity(scene, field, expansion)
     return _scalar(u_s * -np.expm1(-t / relaxation_time(scene)))
 
@@ -84,7 +85,7 @@ def height(scene: Scene, t, field: str = "linearised", expansion: str = "printed
     Evaluated as u_s tau_r (x - 1 + e^{-x}), x = t / tau_r, with a series for small x,
     so that t << tau_r (where z ~ u_s t^2 / (2 tau_r)) keeps full relative accuracy.
     """
-    t = _check_time(t)
+    t = check_time(t)
     u_s = settling_velocity(scene, field, expansion)
     tau_r = relaxation_time(scene)
     return _scalar(u_s * tau_r * sp.x_plus_expm1_neg(t / tau_r))

@@ -539,13 +539,13 @@ def height_ivp(scene, t, field="linearised", expansion="printed", integrator="RK
     smallest requested zeta, so short times keep their relative accuracy.
     Compare with brazilnut.height (the closed form (z)).
     """
-    from .motion import alpha, relaxation_time, _check_time
+    from .motion import alpha, relaxation_time, check_time
     from .temperature import temperature_difference
 
     check_choice("integrator", integrator, INTEGRATORS)
     if not (0 < rtol < 1):
         raise ValueError(f"rtol = {rtol!r} is outside the allowed range 0 < rtol < 1")
-    t = _check_time(t)
+    t = check_time(t)
     tau_r = relaxation_time(scene)
     u_s = alpha(scene, expansion) * temperature_difference(scene, field) * scene.g * tau_r
     s = np.asarray(t / tau_r, dtype=float)

@@ -87,14 +87,15 @@ def _log_centre_ratio(scene: Scene, field: str):
 
 def _check_method(method, options):
     check_choice("method", method, METHODS)
-    if method == "closed-form" and options:
-        raise ValueError(f"method='closed-form' takes no options, got {sorted(options)}")
+    if method in ("closed-form", "closed-form-naive") and options:
+        raise ValueError(f"method={method!r} takes no options, got {sorted(options)}; "
+                         "tol, rtol and n belong to 'bvp', 'shooting' and 'finite-difference'")
 
 
 def _other_method_centre(scene, field, method, options):
     if method == "closed-form-naive":
         from . import naive
-        return naive.centre_temperatures(scene, field, **options)
+        return naive.centre_temperatures(scene, field)
     from . import numerics
     return numerics.centre_temperatures(scene, field, method, **options)
 
@@ -160,7 +161,7 @@ def temperature_profiles(scene: Scene, r, field: str = "linearised", method: str
     if method != "closed-form":
         if method == "closed-form-naive":
             from . import naive
-            return naive.profiles(scene, r, field, **options)
+            return naive.profiles(scene, r, field)
         from . import numerics
         return numerics.profiles(scene, r, field, method, **options)
     D, p = scene.D, FIELD_POWER[field]
