@@ -23,9 +23,10 @@ def test_shipped_files_give_a_note_and_no_points(root):
     fig, ax = plt.subplots()
     assert eo.overlay_duran(ax, root / "data" / "duran1994_points.csv") == 0
     assert eo.overlay_cooke(ax, root / "data" / "cooke1996_points.csv") == 0
-    texts = [t.get_text() for t in ax.texts]
-    assert any("No experimental points" in t and "duran1994_points.csv" in t for t in texts)
-    assert not ax.lines and not ax.collections
+    labels = ax.get_legend_handles_labels()[1]
+    assert "Duran et al. (1994): no points available" in labels
+    assert "Cooke et al. (1996): no points available" in labels
+    assert all(len(line.get_xdata()) == 0 for line in ax.lines) and not ax.collections
     plt.close(fig)
 
 
@@ -34,7 +35,8 @@ def test_rows_are_drawn_as_points(datadir):
     path.write_text(DURAN)
     fig, ax = plt.subplots()
     assert eo.overlay_duran(ax, path) == 1
-    assert not ax.texts and ax.lines
+    labels = ax.get_legend_handles_labels()[1]
+    assert labels and "1 points" in labels[0] and ax.lines
     plt.close(fig)
 
 

@@ -13,6 +13,14 @@
 EVIDENCE = config["evidence"]
 EVIDENCE_COMMON = "workflow/scripts/evidence_common.py"
 EVIDENCE_DATA = "workflow/scripts/evidence_data.py"
+# The experimental data (data/README.md): fixed files of the repository, not parameters.
+EVIDENCE_FILES = {
+    "duran": "data/duran1994_points.csv",  # Fig. 5 points (Ref. [5]); ships with no rows
+    "cooke": "data/cooke1996_points.csv",  # Fig. 4 inset points (Ref. [6]); ships with no rows
+    "duran_facts": "data/duran1994_facts.yaml",  # what the paper's text states, quoted
+    "cooke_facts": "data/cooke1996_facts.yaml",
+    "claims_quotes": "data/paper_claims.yaml",  # the paper's words of each claims-table row
+}
 EVIDENCE_SCHEMAS = [
     "data/schemas/facts.schema.json",
     "data/schemas/duran1994_points.schema.json",
@@ -152,11 +160,7 @@ rule evidence_claims:
         observation_threshold="figures/observation_threshold.csv",
         sensitivity="figures/sensitivity.csv",
         model_error="figures/model_error.csv",
-        duran=EVIDENCE["data"]["duran"],
-        cooke=EVIDENCE["data"]["cooke"],
-        duran_facts=EVIDENCE["data"]["duran_facts"],
-        cooke_facts=EVIDENCE["data"]["cooke_facts"],
-        claims_quotes=EVIDENCE["data"]["claims_quotes"],
+        **EVIDENCE_FILES,
         paper_tex=lambda w: [p for p in [EVIDENCE.get("paper_tex")] if p and Path(p).is_file()],
     output:
         report("figures/claims.md", caption="../report/claims.rst", category="Evidence"),

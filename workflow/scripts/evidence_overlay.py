@@ -9,18 +9,16 @@ import numpy as np
 
 from evidence_data import load_points
 
-NOTE = dict(fontsize=8, color="0.35", ha="left", va="bottom")
-
-
 def _note(ax, text):
-    ax.text(0.02, 0.02, text, transform=ax.transAxes, **NOTE)
+    """An entry of the axes' legend without a line: the figure says there are no points."""
+    ax.plot([], [], linestyle="none", label=text)
 
 
 def overlay_duran(ax, path):
     """Duran et al.'s u_s against phi as black points with error bars; returns the number of points."""
     points = load_points(path)
     if len(points) == 0:
-        _note(ax, f"No experimental points: {path} has no rows (Duran et al.'s values are not available; data/README.md)")
+        _note(ax, "Duran et al. (1994): no points available")
         return 0
     err = points["u_err_cm_s"].to_numpy(float)
     ax.errorbar(points["phi"], points["u_s_cm_s"], yerr=np.where(np.isnan(err), 0.0, err), fmt="o", color="k",
@@ -34,8 +32,7 @@ def overlay_cooke(ax, path, t_max=None):
     if t_max is not None:
         points = points[points["t_s"] <= t_max]
     if len(points) == 0:
-        _note(ax, f"No experimental points: {path} has no rows in this time range "
-                  "(Cooke et al.'s heights are not available; data/README.md)")
+        _note(ax, "Cooke et al. (1996): no points available")
         return 0
     err = points["z_err_cm"].to_numpy(float)
     ax.errorbar(points["t_s"], points["z_cm"], yerr=np.where(np.isnan(err), 0.0, err), fmt="o", color="k",
