@@ -97,14 +97,9 @@ fig5_settling:
   phi_c: 3.3             # Duran et al.'s size threshold, marked on the plot (Sec. V)
 
 # Evidence (issue 5; workflow/rules/evidence.smk): the threshold argument, sensitivity,
-# model error and the claims table figures/claims.md. Experimental data: data/README.md.
+# model error and the claims table figures/claims.md. Experimental data (fixed files, not
+# parameters): data/README.md; Fig. 4 and Fig. 5 overlay their points when they have rows.
 evidence:
-  data:
-    duran: data/duran1994_points.csv          # Fig. 5 points (Ref. [5]): ship empty, none available
-    cooke: data/cooke1996_points.csv          # Fig. 4 inset (Ref. [6], their Fig. 3): ship empty
-    duran_facts: data/duran1994_facts.yaml    # what the paper's text states, quoted
-    cooke_facts: data/cooke1996_facts.yaml
-    claims_quotes: data/paper_claims.yaml     # the paper's words of each claims-table row
   paper_tex: ../shared/paper/trujillo-herrmann-2003.tex  # quotes are checked against it when it exists
 
   observation_threshold:

@@ -185,19 +185,8 @@ $defs:
     description: "the evidence figures and the claims table (issue 5)"
     type: object
     additionalProperties: false
-    required: [data, paper_tex, observation_threshold, sensitivity, model_error, claims]
+    required: [paper_tex, observation_threshold, sensitivity, model_error, claims]
     properties:
-      data:
-        description: "paths of the experimental data files (data/README.md)"
-        type: object
-        additionalProperties: false
-        required: [duran, cooke, duran_facts, cooke_facts, claims_quotes]
-        properties:
-          duran: {description: "Duran et al.'s points CSV", type: string, minLength: 1}
-          cooke: {description: "Cooke et al.'s points CSV", type: string, minLength: 1}
-          duran_facts: {description: "facts YAML of Duran et al.", type: string, minLength: 1}
-          cooke_facts: {description: "facts YAML of Cooke et al.", type: string, minLength: 1}
-          claims_quotes: {description: "the paper's words of each claim (YAML)", type: string, minLength: 1}
       paper_tex:
         description: "path of the paper's LaTeX source; the quotes are checked against it when the file exists"
         type: string
