@@ -65,12 +65,17 @@ rule plot_fig4_height:
         data="results/fig4_height.csv",
         style=STYLE,
         common=COMMON,
+        points="data/cooke1996_points.csv",  # Cooke et al.'s heights (Fig. 4 inset), overlaid when it has rows (data/README.md)
+        points_schema="data/schemas/cooke1996_points.schema.json",
+        overlay="workflow/scripts/evidence_overlay.py",
+        loader="workflow/scripts/evidence_data.py",
     output:
         png=report("figures/fig4_height.png", caption="../report/fig4_height.rst", category="Paper figures"),
         pdf="figures/fig4_height.pdf",
         csv=report("figures/fig4_height.csv", caption="../report/data.rst", category="Plotted data"),
     params:
         scene=config["fig4_height"]["scene"],
+        n_points=lambda w, input: len(Path(input.points).read_text().strip().splitlines()) - 1,
     log:
         "logs/plot/fig4_height.log",
     conda:
@@ -84,12 +89,17 @@ rule plot_fig5_settling:
         data="results/fig5_settling.csv",
         style=STYLE,
         common=COMMON,
+        points="data/duran1994_points.csv",  # Duran et al.'s points, overlaid when it has rows (data/README.md)
+        points_schema="data/schemas/duran1994_points.schema.json",
+        overlay="workflow/scripts/evidence_overlay.py",
+        loader="workflow/scripts/evidence_data.py",
     output:
         png=report("figures/fig5_settling.png", caption="../report/fig5_settling.rst", category="Paper figures"),
         pdf="figures/fig5_settling.pdf",
         csv=report("figures/fig5_settling.csv", caption="../report/data.rst", category="Plotted data"),
     params:
         scene=config["fig5_settling"]["scene"],
+        n_points=lambda w, input: len(Path(input.points).read_text().strip().splitlines()) - 1,
         phi_c=config["fig5_settling"]["phi_c"],
     log:
         "logs/plot/fig5_settling.log",

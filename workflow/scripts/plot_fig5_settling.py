@@ -1,6 +1,7 @@
 """Fig. 5: settling velocity u_s against phi, printed and corrected C(nu), Duran et al.'s phi_c marked."""
 
 from _common import label_scene, log_to, read_csv, save, start_figure, with_scene
+from evidence_overlay import overlay_duran
 
 log_to(snakemake)
 scene = snakemake.params.scene
@@ -17,6 +18,7 @@ ax.axvline(phi_c, color="0.3", linewidth=0.9, linestyle=":")
 ax.text(phi_c, 0.03, rf" Duran et al.: no rise below $\phi_c$ = {phi_c:g}", transform=ax.get_xaxis_transform(), fontsize=9)
 ax.set(yscale="log", xlabel=r"size ratio $\phi = r_I / r_F$", ylabel=r"settling velocity $u_s$ [cm/s]",
        xlim=(table["phi"].min(), table["phi"].max()))
+overlay_duran(ax, snakemake.input.points)  # Duran et al.'s points, or a note that there are none
 ax.legend(loc="lower right")
 ax.set_title("Settling velocity (Fig. 5):\n" + label_scene(scene, ["D", "e", "nu", "N", "r0_ratio", "r_F", "rho", "T0", "g"]), fontsize=10)
 save(fig, table, snakemake)
