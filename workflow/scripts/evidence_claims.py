@@ -524,7 +524,8 @@ def main(snakemake):
         "points": (f"{len(duran)} rows in `{inp.duran}`, {len(cooke)} rows in `{inp.cooke}`"
                    + ("" if len(duran) or len(cooke) else " (none available; data/README.md)")),
         "sensitivity": sensitivity_summary(tables["sensitivity"], block["sensitivity_phi"]),
-        "inputs": [str(p) for p in inp if p],
+        # the library's sources are inputs too, at a machine-dependent absolute path: named once
+        "inputs": ["the brazilnut library (src/brazilnut/*.py)"] + [str(p) for p in inp if p and not Path(p).is_absolute()],
     }
     Path(snakemake.output[0]).write_text(render(claims, flags, quotes, meta), encoding="utf-8")
 
