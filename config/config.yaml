@@ -144,9 +144,9 @@ evidence:
   model_error:
     scene:                 # Fig. 3 caption values (those of fig2_tau), e and phi swept, both D
       D: [2, 3]
-      e: {start: 0.3, stop: 0.99, num: 70}
+      e: {start: 0.3, stop: 0.99, num: 36}
       nu: 0.34
-      phi: {start: 1.0, stop: 16.0, num: 76}
+      phi: {start: 1.0, stop: 16.0, num: 61}
       N: 5000.0
       r0_ratio: 2.0
       r_F: 0.1
