@@ -3,13 +3,13 @@
 import numpy as np
 from matplotlib.patches import Circle
 
-from _common import label_scene, log_to, read_csv, save, start_figure, with_scene
+from _common import label_scene, log_to, number, read_csv, save, start_figure, with_scene
 
 log_to(snakemake)
 scene = snakemake.params.scene
 table = with_scene(read_csv(snakemake.input.data), scene)
 phis = table["phi"].unique()
-fig, axes = start_figure(snakemake, nrows=2, ncols=len(phis), squeeze=False, height_ratios=[1, 1.6])
+fig, axes = start_figure(snakemake, layout="fixed", nrows=2, ncols=len(phis), squeeze=False, height_ratios=[1, 1.6])
 scale = 10.0 ** np.floor(np.log10(table[["T1", "T2"]].to_numpy().max()))
 field_colour = {"linearised": "C0", "exact": "C1"}
 
@@ -26,20 +26,20 @@ for column, phi in enumerate(phis):
         top.add_patch(Circle((centre + 0.53 * r0, 0.53 * r0), r_F, facecolor="C0", edgecolor="none"))
         top.text(centre, -1.12 * r0, label, ha="center", va="top", fontsize=9)
     top.set(xlim=(-2.4 * r0, 2.4 * r0), ylim=(-1.45 * r0, 1.1 * r0), aspect="equal", xlabel="x [cm]",
-            title=rf"$\phi$ = {phi:g}: $r_I$ = {r_I:g} cm, $r_0$ = {r0:g} cm")
+            title=rf"φ = {phi:g}: $r_I$ = {r_I:g} cm, r₀ = {r0:g} cm")
     top.grid(False)
 
     bottom = axes[1, column]
     bottom.axvspan(0, r_I, color="0.9", zorder=0)
     for field, curve in rows.groupby("field", sort=False):
         colour = field_colour.get(field)
-        bottom.plot(curve["r"], curve["T1"] / scale, color=colour, label=f"$T_1$ (intruder), {field}")
-        bottom.plot(curve["r"], curve["T2"] / scale, color=colour, linestyle="--", label=f"$T_2$ (no intruder), {field}")
+        bottom.plot(curve["r"], curve["T1"] / scale, color=colour, label=f"T₁ (intruder), {field}")
+        bottom.plot(curve["r"], curve["T2"] / scale, color=colour, linestyle="--", label=f"T₂ (no intruder), {field}")
     bottom.set(xlim=(0, r0), xlabel="r [cm]")
     bottom.text(0.5 * r_I, 0.02, "intruder", transform=bottom.get_xaxis_transform(), ha="center", fontsize=8)
 
 axes[0, 0].set_ylabel("y [cm]")
-axes[1, 0].set_ylabel(f"granular temperature T [$10^{{{np.log10(scale):.0f}}}$ erg]")
+axes[1, 0].set_ylabel(f"granular temperature T [{number(scale)} erg]")
 axes[1, -1].legend(loc="upper left")
 fig.suptitle("Regions of Fig. 1 to scale (small grain of radius $r_F$ in blue) and their temperatures:\n"
              + label_scene(scene, ["D", "e", "nu", "N", "r0_ratio", "r_F", "rho", "T0", "g"]))
