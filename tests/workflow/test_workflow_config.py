@@ -45,6 +45,7 @@ BAD = [  # (--config override, text the message must contain)
     ("fig3_velocity={scene: {r0_ratio: 1}}", ["r0_ratio", "1 < r0_ratio < inf"]),
     ("fig3_velocity={scene: {gravity: 9.8}}", ["unknown key 'gravity'", "D, e, nu, phi, N, r0_ratio, r_F, rho, T0, g"]),
     ("fig3_velocity={field: [linear]}", ["fig3_velocity.field[0]", "'linear'", "linearised, exact"]),
+    ("nu=0.97", ["unknown key 'nu'", "--config 'fig3_velocity={scene: {nu: ...}}'"]),
 ]
 
 

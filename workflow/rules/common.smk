@@ -113,7 +113,10 @@ def config_problem(error, schema):
     if error.validator == "additionalProperties":
         known = error.schema.get("properties", {})
         unknown = sorted(set(error.instance) - set(known), key=str)[0]
-        return f"{where} has an unknown key {unknown!r}; allowed keys: {', '.join(known)}"
+        hint = ""
+        if not path and unknown in SCENE_KEYS:
+            hint = f"; a scene key belongs to a figure, e.g. --config 'fig3_velocity={{scene: {{{unknown}: ...}}}}'"
+        return f"{where} has an unknown key {unknown!r}; allowed keys: {', '.join(known)}{hint}"
     value = error.instance
     if error.validator == "type":
         expected = [error.validator_value] if isinstance(error.validator_value, str) else error.validator_value
