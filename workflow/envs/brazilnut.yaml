@@ -9,6 +9,9 @@ dependencies:
   - scipy=1.17.1
   - pandas=3.1.2
   - matplotlib-base=3.11.2
+  - pyyaml=6.0.4
+  - jsonschema=4.26.0
+  - mpmath=1.4.1
   - pip
   - pip:
       # The library itself. conda runs pip next to the environment file and Snakemake
