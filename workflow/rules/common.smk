@@ -14,7 +14,7 @@ SCENE_KEYS = ("D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g")
 # The scene keys each quantity depends on. An evaluation job's params carry only these,
 # so Snakemake's params trigger reruns it exactly when one of them changes (tau is
 # invariant under r_F, rho, T0 and g; T1(r), T2(r) in erg scale with T0 and r with r_F).
-# tests/workflow/test_workflow_dependencies.py checks each invariance against the library.
+# tests/workflow/test_workflow_reruns.py checks these invariances against the library.
 DEPENDS_ON = {
     "profiles": ("D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "T0"),
     "tau": ("D", "e", "nu", "phi", "N", "r0_ratio"),
@@ -50,7 +50,10 @@ LIBRARY = _library_sources()
 
 def _number(text):
     """Text as a number if it reads as one (YAML's way or Python's: 200, .inf, 30e6), else the text."""
-    value = yaml.safe_load(text) if text.strip() else text
+    try:
+        value = yaml.safe_load(text)
+    except yaml.YAMLError:
+        value = text
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         return value
     try:
