@@ -8,6 +8,9 @@ Measured side by side, interleaved, in one run, medians of --repeats:
            empty figure (what every job of the pipeline at least costs)
   cold     `snakemake --cores 2 --forceall paper` on a copy of this workflow
   warm     `snakemake --cores 2 paper` on the same copy, up to date
+  dummy    (for reference) a workflow of as many jobs, each that one Python start, run
+           through Snakemake's `script:` as the pipeline's are: the floor plus Snakemake's
+           own cost per job
 floor = startup + (jobs / 2) * python, the jobs spread over two cores. Targets:
 cold / floor <= 1.5 and warm / startup <= 1.2.
 """
@@ -47,6 +50,9 @@ def main():
         trivial.mkdir()
         (trivial / "Snakefile").write_text('rule one:\n    output: "done.txt"\n    shell: "touch {output}"\n')
         subprocess.run(snakemake, cwd=trivial, env=ENV, check=True, capture_output=True)
+        dummy = scratch / "dummy"
+        dummy.mkdir()
+        (dummy / "floor.py").write_text(ONE_JOB.format("x").replace("'x'", "snakemake.output[0]"))
         tree = scratch / "tree"
         tree.mkdir()
         for name in WORKFLOW_FILES:
@@ -59,12 +65,17 @@ def main():
                              check=True, capture_output=True, text=True)
         jobs = int((dry.stdout + dry.stderr).split("\ntotal", 1)[1].split()[0]) - 1  # the `paper` target runs nothing
 
-        times = {"startup": [], "python": [], "cold": [], "warm": []}
+        (dummy / "Snakefile").write_text(
+            f'rule all:\n    input: expand("out/{{i}}.png", i=range({jobs}))\n'
+            'rule one:\n    output: "out/{i}.png"\n    script: "floor.py"\n')
+
+        times = {"startup": [], "python": [], "cold": [], "warm": [], "dummy": []}
         for _ in range(repeats):
             times["startup"].append(seconds(snakemake, trivial))
             times["python"].append(seconds([sys.executable, "-c", ONE_JOB.format(str(scratch / "empty.png"))], scratch))
             times["cold"].append(seconds([*snakemake, "--forceall", "paper"], tree))
             times["warm"].append(seconds([*snakemake, "paper"], tree))
+            times["dummy"].append(seconds([*snakemake, "--forceall"], dummy))
 
     t = {name: statistics.median(values) for name, values in times.items()}
     floor = t["startup"] + jobs / 2 * t["python"]
@@ -73,6 +84,7 @@ def main():
     print(f"jobs of `paper`             {jobs:7d}")
     print(f"floor = start-up + jobs/2 * job {floor:7.2f} s")
     print(f"cold --forceall paper       {t['cold']:7.2f} s   ratio to floor     {t['cold'] / floor:5.2f}  (target <= 1.5)")
+    print(f"dummy: {jobs} floor jobs    {t['dummy']:7.2f} s   ratio to floor     {t['dummy'] / floor:5.2f}  (Snakemake's per-job cost)")
     print(f"up-to-date paper            {t['warm']:7.2f} s   ratio to start-up  {t['warm'] / t['startup']:5.2f}  (target <= 1.2)")
 
 
