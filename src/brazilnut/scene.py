@@ -46,13 +46,15 @@ def _allowed(name: str, D: int) -> str:
 
 def _as_float_array(name: str, value, D: int) -> np.ndarray:
     """Convert one Scene field to a float array, refusing non-numbers with a clear message."""
-    message = f"Scene: {name} = {value!r} is not a number; allowed range {_allowed(name, D)}"
+    def refuse():
+        return ValueError(f"Scene: {name} = {value!r} is not a number; allowed range {_allowed(name, D)}")
+
     if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
-        raise ValueError(message)
+        raise refuse()
     try:
         return np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(message) from None
+        raise refuse() from None
 
 
 def _check(name: str, arr: np.ndarray, ok: np.ndarray, D: int) -> None:

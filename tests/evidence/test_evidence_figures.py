@@ -18,7 +18,7 @@ def figures(root):
 def read(path):
     if not path.exists():
         pytest.skip(f"{path} not built")
-    return pd.read_csv(path, float_precision="round_trip")
+    return pd.read_csv(path)  # pandas >= 3 parses 17-digit floats exactly
 
 
 def scene(rows):
