@@ -100,8 +100,6 @@ fig5_settling:
 # model error and the claims table figures/claims.md. Experimental data (fixed files, not
 # parameters): data/README.md; Fig. 4 and Fig. 5 overlay their points when they have rows.
 evidence:
-  paper_tex: ../shared/paper/trujillo-herrmann-2003.tex  # quotes are checked against it when it exists
-
   observation_threshold:
     scene:                 # Fig. 5 caption: aluminium, r_F = 0.75 cm, e = 0.85, nu = 0.25,
       D: 2                 #   N = 5e3, g = 100 cm/s^2, r0 = 2 r_I, T0 = 126e6 erg (the scene of

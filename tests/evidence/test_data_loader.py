@@ -42,10 +42,12 @@ def test_shipped_points_files_have_their_header_and_no_rows(root, name, columns)
     assert len(frame) == 0
 
 
-@pytest.mark.parametrize("name", ["duran1994_facts.yaml", "cooke1996_facts.yaml"])
+@pytest.mark.parametrize("name", ["duran1994_facts.yaml", "cooke1996_facts.yaml", "paper_claims.yaml"])
 def test_shipped_facts_are_quoted_verbatim_from_the_paper(root, paper_tex, name):
     doc = ed.load_facts(root / "data" / name, paper_tex=paper_tex)
-    assert doc["facts"] and doc["not_available"]
+    assert doc["facts"]
+    if name != "paper_claims.yaml":  # the experiments' files also say what is not available
+        assert doc["not_available"]
 
 
 def test_duran_facts_state_the_threshold_and_the_observation_time(root):

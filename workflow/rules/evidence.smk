@@ -7,8 +7,9 @@
 #   figures/*.csv + data/ + library -> figures/claims.md (the claims table)
 #
 # Experimental data and their format: data/README.md (loaded and checked by
-# workflow/scripts/evidence_data.py). The paper's LaTeX source, when at hand
-# (config evidence.paper_tex), is an input of the claims job: its quotes are checked.
+# workflow/scripts/evidence_data.py). The quotes are checked verbatim against the paper's
+# LaTeX by tests/evidence/test_data_loader.py, not here: the claims table must not depend
+# on where the repository sits.
 
 EVIDENCE = config["evidence"]
 EVIDENCE_COMMON = "workflow/scripts/evidence_common.py"
@@ -161,7 +162,6 @@ rule evidence_claims:
         sensitivity="figures/sensitivity.csv",
         model_error="figures/model_error.csv",
         **EVIDENCE_FILES,
-        paper_tex=lambda w: [p for p in [EVIDENCE.get("paper_tex")] if p and Path(p).is_file()],
     output:
         report("figures/claims.md", caption="../report/claims.rst", category="Evidence"),
     params:

@@ -185,11 +185,8 @@ $defs:
     description: "the evidence figures and the claims table (issue 5)"
     type: object
     additionalProperties: false
-    required: [paper_tex, observation_threshold, sensitivity, model_error, claims]
+    required: [observation_threshold, sensitivity, model_error, claims]
     properties:
-      paper_tex:
-        description: "path of the paper's LaTeX source; the quotes are checked against it when the file exists"
-        type: string
       observation_threshold:
         type: object
         additionalProperties: false
