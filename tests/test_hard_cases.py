@@ -17,6 +17,11 @@ FIELDS = mpref.FIELDS
 FORMS = mpref.FORMS
 
 
+def _rtol_for(x):
+    """1e-12, times lambda r0 only where lambda r0 is in the thousands (issue 2's allowance)."""
+    return RTOL * (x if x >= 1000.0 else 1.0)
+
+
 def _ulps(got, ref, n):
     """|got - ref| within n units in the last place of the correctly rounded reference."""
     r = float(ref)
@@ -130,11 +135,12 @@ LARGE_ARGS = [
 @pytest.mark.parametrize("kw", LARGE_ARGS)
 @pytest.mark.parametrize("field", FIELDS)
 def test_large_bessel_arguments_stay_accurate_or_saturate_without_nan(kw, field):
-    # I0(x) overflows near x = 700: representable results accurate to 1e-12 lambda_F r0,
-    # results beyond the normal float range are the correctly signed 0 or inf
+    # I0(x) overflows near x = 700: representable results accurate to 1e-12 (1e-12 lambda r0
+    # for lambda r0 in the thousands), results beyond the normal float range are the
+    # correctly signed 0 or inf
     s, R = bn.Scene(**kw), mpref.Ref(**kw)
     x0 = float(max(R.lambdas(field)) * R.r0)  # the larger of lambda_I r0, lambda_F r0
-    rtol = RTOL * max(1.0, x0)
+    rtol = _rtol_for(x0)
     mpref.assert_matches(bn.temperature_ratio(s, field=field), R.tau(field), rtol, what=f"tau {kw} {field}")
     mpref.assert_matches(bn.temperature_difference(s, field=field), R.dT(field), rtol, what=f"DeltaT {kw} {field}")
     rI, r0 = float(R.r_I), float(R.r0)
@@ -202,12 +208,13 @@ def _phi_for_T1_centre(base, field, target):
 @pytest.mark.parametrize("N", [1e9, 10.0], ids=["lambdaI<lambdaF", "lambdaI>lambdaF"])
 def test_temperatures_just_above_float_underflow_stay_accurate(D, field, target, N):
     # T1(0) is a normal float here although T1(0)/T0 is subnormal (T0 = 3e7 erg):
-    # a result computed as T0 * (dimensionless ratio) loses digits; the bound is still 1e-12 lambda r0
+    # a result computed as T0 * (dimensionless ratio) loses digits; the bound is still 1e-12
+    # (1e-12 lambda r0 for lambda r0 in the thousands)
     base = dict(D=D, e=0.01, nu=0.8 if D == 2 else 0.7, N=N)
     kw = dict(phi=_phi_for_T1_centre(base, field, target), **base)
     s, R = bn.Scene(**kw), mpref.Ref(**kw)
     assert 1e-3 * target < R.T1(0, field) < 1e3 * target
-    rtol = RTOL * float(max(R.lambdas(field)) * R.r0)
+    rtol = _rtol_for(float(max(R.lambdas(field)) * R.r0))
     T1, T2 = bn.temperature_profiles(s, 0.0, field=field)
     mpref.assert_matches(T2, R.T2(0, field), rtol, what=f"T2(0) {kw} {field}")
     mpref.assert_matches(T1, R.T1(0, field), rtol, what=f"T1(0) {kw} {field}")
