@@ -64,6 +64,16 @@ def _lambda_order(kw, field="linearised"):
     return 0 if abs(gap) < 1e-6 else (1 if gap > 0 else -1)
 
 
+def _relative_decay_rate_gap(kw, field):
+    """|lambda_F - lambda_I| / lambda_F from the reference (inf for e = 1: no crossing there).
+
+    Delta T is proportional to h(lambda_F r_I) - h(lambda_I r_I), which cancels as the gap
+    closes: its relative error grows like eps / gap, the ill-conditioned case of issue 2.
+    """
+    lI, lF = mpref.Ref(**kw).lambdas(field)
+    return float(abs(lF - lI) / lF) if lF != 0 else float("inf")
+
+
 @SETTINGS
 @given(kw=scenes(), field=st.sampled_from(mpref.FIELDS))
 @pinned(PINS)
@@ -148,11 +158,13 @@ def test_tau_is_invariant_under_grain_size_density_temperature_and_gravity(kw, f
 def test_random_scenes_match_the_50_digit_reference(kw, field, form):
     s, R = bn.Scene(**kw), mpref.Ref(**kw)
     x = float(max(R.lambdas(field)) * R.r0)
-    rtol = 1e-12 * max(1.0, x)
+    rtol = 1e-12 * (x if x >= 1000.0 else 1.0)  # issue 2: a factor lambda r0 only in the thousands
     mpref.assert_matches(bn.temperature_ratio(s, field=field), R.tau(field), rtol, what=f"tau {kw} {field}")
-    # DeltaT: relative bound, or 1e-12 lambda r0 of T2(0) where DeltaT passes through zero
+    # DeltaT: relative bound, or rtol T2(0) in absolute terms only near lambda_I = lambda_F,
+    # where DeltaT passes through zero (elsewhere, e.g. e -> 1, the bound stays relative)
     T20 = R.T2(0, field)
-    atol = float(rtol * T20) if mpref.TINY < T20 < mpref.HUGE else 0.0
+    near_crossing = _relative_decay_rate_gap(kw, field) < 1e-2
+    atol = float(rtol * T20) if near_crossing and mpref.TINY < T20 < mpref.HUGE else 0.0
     mpref.assert_matches(bn.temperature_difference(s, field=field), R.dT(field), rtol, atol=atol,
                          what=f"DeltaT {kw} {field}")
     mpref.assert_matches(bn.settling_velocity(s, field=field, expansion=form), R.u_s(field, form), rtol,
