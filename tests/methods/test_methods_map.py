@@ -83,3 +83,22 @@ def test_map_reference_agrees_with_the_independent_tests_reference():
                     za, zb = mpr.Scene(**p).height(1e-6, field), mpref.Ref(**p).z(1e-6, field, "printed")
                     worst = max(worst, abs(za / zb - 1))
     assert worst < 1e-30  # 50 digits less the 12 that 1 - e^2 at 1 - e = 1e-12 costs
+
+
+def test_committed_stability_map_is_the_grid_checked_here_and_closed_form_is_ok_on_it():
+    """figures/stability_map.csv as built: its grid is the one the test above evaluates, and
+    every closed-form row of it is `ok` (the test above alone would keep passing on a stale
+    copy of the grid if methods.smk's STABILITY changed)."""
+    import pandas as pd
+
+    path = ROOT / "figures" / "stability_map.csv"
+    if not path.exists():
+        pytest.skip("figures/stability_map.csv not built")
+    table = pd.read_csv(path)
+    np.testing.assert_allclose(np.unique(table["one_minus_e"]), ONE_MINUS_E, rtol=1e-12)
+    np.testing.assert_allclose(np.unique(table["phi"]), PHI, rtol=1e-12)
+    for key in ("nu", "N", "r0_ratio", "r_F", "rho", "T0", "g"):
+        assert set(table[key]) == {MAP_SCENE[key]}, key
+    closed = table[table["method"] == "closed-form"]
+    assert len(closed) == 2 * 2 * len(ONE_MINUS_E) * len(PHI)  # D = 2, 3 and both fields
+    assert (closed["status"] == "ok").all(), closed[closed["status"] != "ok"]
