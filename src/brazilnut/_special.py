@@ -17,6 +17,8 @@ scipy.special has no log I0 or x coth x - 1, hence these few hand-written series
 
 from __future__ import annotations
 
+from functools import cached_property
+
 import numpy as np
 from scipy import special
 
@@ -38,6 +40,15 @@ def _apply(x, small, large):
     return out
 
 
+def _patch_small(out, x, small):
+    """Overwrite out where x < _SMALL with small(x) there (out is a large-argument formula)."""
+    out = np.array(out, dtype=float)  # a writable copy, also for 0-d input
+    mask = x < _SMALL
+    if mask.any():
+        out[mask] = small(x[mask])
+    return out
+
+
 def _i0_minus_one_series(x):
     """I0(x) - 1 = sum_{k>=1} (x^2/4)^k / (k!)^2, by Horner's rule."""
     t = 0.25 * x * x
@@ -56,14 +67,6 @@ def _sinhc_minus_one_series(x):
     return s2 / 6.0 * s
 
 
-def log_I(D: int, x):
-    """log I(x) for x >= 0 without overflow and with full relative accuracy near 0."""
-    if D == 2:
-        return _apply(x, lambda s: np.log1p(_i0_minus_one_series(s)), lambda s: np.log(special.i0e(s)) + s)
-    return _apply(x, lambda s: np.log1p(_sinhc_minus_one_series(s)),
-                  lambda s: s + np.log(-np.expm1(-2.0 * s) / (2.0 * s)))
-
-
 def _xcothx_minus_one_cf(x):
     """x coth x - 1 = x^2 / (3 + x^2 / (5 + x^2 / (7 + ...))) (Lambert's continued fraction)."""
     s2 = x * x
@@ -73,32 +76,66 @@ def _xcothx_minus_one_cf(x):
     return s2 / d
 
 
-def log_derivative(D: int, x):
-    """h(x) = x I1(x) / I(x) = x d/dx log I(x), the dimensionless log-derivative.
+class Radial:
+    """I and K of one array of arguments x >= 0 in D dimensions.
 
-    D = 2: x I1/I0 (scaled Bessel functions); D = 3: x coth x - 1.
+    Each scaled Bessel function (D = 2) or exponential (D = 3) is evaluated once
+    and shared by the quantities below, which is what keeps temperature_ratio
+    near the cost of the Bessel calls it needs.
     """
-    if D == 2:
-        x = np.asarray(x, dtype=float)
-        return x * special.i1e(x) / special.i0e(x)
-    return _apply(x, _xcothx_minus_one_cf, lambda s: s / np.tanh(s) - 1.0)
+
+    def __init__(self, D: int, x):
+        self.D = D
+        self.x = np.asarray(x, dtype=float)
+
+    # D = 2: exponentially scaled modified Bessel functions; D = 3: 1 - e^{-2x}.
+    @cached_property
+    def i0e(self):
+        return special.i0e(self.x)
+
+    @cached_property
+    def i1e(self):
+        return special.i1e(self.x)
+
+    @cached_property
+    def k0e(self):
+        return special.k0e(self.x)
+
+    @cached_property
+    def one_minus_e2x(self):
+        return -np.expm1(-2.0 * self.x)
+
+    @cached_property
+    def log_I(self):
+        """log I(x) without overflow and with full relative accuracy near 0."""
+        x = self.x
+        if self.D == 2:
+            return _patch_small(np.log(self.i0e) + x, x, lambda s: np.log1p(_i0_minus_one_series(s)))
+        return _patch_small(x + np.log(self.one_minus_e2x / (2.0 * x)), x,
+                            lambda s: np.log1p(_sinhc_minus_one_series(s)))
+
+    @cached_property
+    def h(self):
+        """h(x) = x I1(x) / I(x): x I1/I0 in 2D, x coth x - 1 in 3D."""
+        x = self.x
+        if self.D == 2:
+            return x * self.i1e / self.i0e
+        return _patch_small(x / np.tanh(x) - 1.0, x, _xcothx_minus_one_cf)
+
+    @cached_property
+    def ik(self):
+        """x^{D-2} I(x) K(x): I0 K0 in 2D, x i0 k0 = (1 - e^{-2x}) / (2x) in 3D."""
+        if self.D == 2:
+            return self.i0e * self.k0e
+        return self.one_minus_e2x / (2.0 * self.x)
 
 
-def ik_product(D: int, x):
-    """x^{D-2} I(x) K(x): I0 K0 in 2D, x i0 k0 = (1 - e^{-2x}) / (2x) in 3D."""
-    x = np.asarray(x, dtype=float)
-    if D == 2:
-        return special.i0e(x) * special.k0e(x)
-    return -np.expm1(-2.0 * x) / (2.0 * x)
-
-
-def ik_cross_ratio(D: int, b, x):
+def ik_cross_ratio(b: Radial, x: Radial):
     """I(b) K(x) / (I(x) K(b)) for 0 < b <= x, a number in (0, 1], without overflow."""
-    b = np.asarray(b, dtype=float)
-    x = np.asarray(x, dtype=float)
-    if D == 2:
-        return np.exp(2.0 * (b - x)) * (special.i0e(b) * special.k0e(x)) / (special.i0e(x) * special.k0e(b))
-    return np.exp(2.0 * (b - x)) * np.expm1(-2.0 * b) / np.expm1(-2.0 * x)
+    scale = np.exp(2.0 * (b.x - x.x))
+    if b.D == 2:
+        return scale * (b.i0e * x.k0e) / (x.i0e * b.k0e)
+    return scale * b.one_minus_e2x / x.one_minus_e2x
 
 
 def x_plus_expm1_neg(x):

@@ -68,20 +68,19 @@ def _arguments(scene: Scene, field: str):
     return a, b, c
 
 
-def _S(D, a, b, x):
+def _S(a: sp.Radial, b: sp.Radial, x: sp.Radial):
     """S(x) = (h(b) - h(a)) b^{D-2} I(b) K(b) (1 - I(b) K(x) / (I(x) K(b))) for x >= b."""
-    dh = sp.log_derivative(D, b) - sp.log_derivative(D, a)
-    return dh * sp.ik_product(D, b) * (1.0 - sp.ik_cross_ratio(D, b, x))
+    return (b.h - a.h) * b.ik * (1.0 - sp.ik_cross_ratio(b, x))
 
 
 def _log_centre_ratio(scene: Scene, field: str):
     """(log R, log I(c), elastic mask), R = f1(0)/f2(0); elastic (e = 1) entries are garbage."""
     D = scene.D
-    a, b, c = _arguments(scene, field)
-    elastic = np.asarray(b == 0)
+    a, b, c = (sp.Radial(D, x) for x in _arguments(scene, field))
+    elastic = np.asarray(b.x == 0)
     with np.errstate(all="ignore"):
-        log_R = sp.log_I(D, b) - sp.log_I(D, a) - np.log1p(-_S(D, a, b, c))
-        log_Ic = sp.log_I(D, c)
+        log_R = b.log_I - a.log_I - np.log1p(-_S(a, b, c))
+        log_Ic = c.log_I
     return log_R, log_Ic, elastic
 
 
@@ -166,18 +165,17 @@ def temperature_profiles(scene: Scene, r, field: str = "linearised", method: str
         return numerics.profiles(scene, r, field, method, **options)
     D, p = scene.D, FIELD_POWER[field]
     lam_I, lam_F = decay_rates(scene, field)
-    a, b, c = lam_I * scene.r_I, lam_F * scene.r_I, lam_F * scene.r0
-    a, b, c, r, lam_I, lam_F, r_I = np.broadcast_arrays(a, b, c, r, lam_I, lam_F, scene.r_I)
+    a, b, c, r, lam_I, lam_F, r_I = np.broadcast_arrays(lam_I * scene.r_I, lam_F * scene.r_I, lam_F * scene.r0,
+                                                        r, lam_I, lam_F, scene.r_I)
     with np.errstate(all="ignore"):
-        x = lam_F * r
-        log_Ic = sp.log_I(D, c)
-        log_Sc = np.log1p(-_S(D, a, b, c))
-        log_T2 = p * (sp.log_I(D, x) - log_Ic)
-        inner = r <= r_I
-        xo = np.maximum(x, b)  # the outer formula is only evaluated for r >= r_I
-        log_outer = sp.log_I(D, xo) - log_Ic + np.log1p(-_S(D, a, b, xo)) - log_Sc
-        log_inner = sp.log_I(D, lam_I * r) - sp.log_I(D, a) + sp.log_I(D, b) - log_Ic - log_Sc
-        log_T1 = p * np.where(inner, log_inner, log_outer)
+        a, b, c = sp.Radial(D, a), sp.Radial(D, b), sp.Radial(D, c)
+        x = sp.Radial(D, lam_F * r)
+        xo = sp.Radial(D, np.maximum(x.x, b.x))  # the outer formula is only used for r >= r_I
+        log_Sc = np.log1p(-_S(a, b, c))
+        log_T2 = p * (x.log_I - c.log_I)
+        log_outer = xo.log_I - c.log_I + np.log1p(-_S(a, b, xo)) - log_Sc
+        log_inner = sp.Radial(D, lam_I * r).log_I - a.log_I + b.log_I - c.log_I - log_Sc
+        log_T1 = p * np.where(r <= r_I, log_inner, log_outer)
         T0 = np.broadcast_to(scene.T0, log_T1.shape)
         elastic = lam_F == 0
         T1 = np.where(elastic, T0, _times_exp(T0, log_T1))
