@@ -104,3 +104,13 @@ def test_committed_figure_csv_equals_a_fresh_build(built, figure):
     assert committed.exists(), f"figures/{figure}.csv is not committed: run `make` and commit figures/"
     assert committed.read_text() == (built / "figures" / f"{figure}.csv").read_text(), (
         f"figures/{figure}.csv differs from a fresh build: run `make` and commit figures/")
+
+
+@pytest.mark.parametrize("ext", ["png", "pdf"])
+@pytest.mark.parametrize("figure", PAPER)
+def test_committed_figure_image_equals_a_fresh_build(built, figure, ext):
+    # the images are deterministic (fixed style, stripped metadata), so a stale one shows here
+    committed = ROOT / "figures" / f"{figure}.{ext}"
+    assert committed.exists(), f"figures/{figure}.{ext} is not committed: run `make` and commit figures/"
+    assert committed.read_bytes() == (built / "figures" / f"{figure}.{ext}").read_bytes(), (
+        f"figures/{figure}.{ext} differs from a fresh build: run `make` and commit figures/")
