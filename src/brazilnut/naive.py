@@ -21,7 +21,7 @@ One departure, not a repair: (siete) prints K1 / I1(lambda_F r_I); the
 derivation (and (theta), which follows from it) has I1(lambda_I r_I). Only
 (theta) is used here, so that erratum does not enter.
 
-Where it fails (pinned by tests/methods/test_stability.py):
+Where it fails (pinned by tests/methods/test_methods_stability.py):
 - nearly elastic grains: T1(0) - T2(0) is a difference of two nearly equal
   floats (relative error ~ eps / (1 - tau)); in 3D the cancellation in
   x cosh x - sinh x for small x spoils Theta as well;

@@ -518,7 +518,8 @@ def main(snakemake):
     claims, flags, quotes = build(tables, block, quotes_doc, None, duran, cooke)
     meta = {
         "quotes": ("every quote is checked verbatim against the paper's LaTeX source by "
-                   "`tests/evidence/test_data_loader.py::test_shipped_facts_are_quoted_verbatim_from_the_paper`"),
+                   "`tests/evidence/test_data_loader.py::test_shipped_facts_are_quoted_verbatim_from_the_paper` "
+                   "(skipped where that source is not at hand; set BRAZILNUT_PAPER_TEX)"),
         "points": (f"{len(duran)} rows in `{inp.duran}`, {len(cooke)} rows in `{inp.cooke}`"
                    + ("" if len(duran) or len(cooke) else " (none available; data/README.md)")),
         "sensitivity": sensitivity_summary(tables["sensitivity"], block["sensitivity_phi"]),
