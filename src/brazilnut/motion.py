@@ -36,6 +36,16 @@ def alpha(scene: Scene, expansion: str = "printed"):
     return expansion_C(scene.D, scene.nu, expansion) / scene.T0
 
 
+def density_contrast(scene: Scene, field: str = "linearised", expansion: str = "printed"):
+    """alpha Delta T_g, so that the effective density is rho (1 - alpha Delta T_g) (Sec. IV).
+
+    Eq. (vol) is first order in alpha Delta T; a value >= 1 means a negative effective
+    density (physically impossible), which the printed C(nu) produces at the paper's scenes.
+    """
+    check_choice("field", field, FIELDS)
+    return _scalar(alpha(scene, expansion) * temperature_difference(scene, field))
+
+
 def time_scale(scene: Scene):
     """t0 = Omega_D rho / (6 pi D mu r_F^{1-D}) with mu = mu0 T0^{1/2}, as printed (below Eq. (u)).
 

@@ -144,6 +144,16 @@ class Scene:
         return self.r0_ratio * self.r_I
 
     @property
+    def region_volume(self):
+        """Volume (area in 2D) of the region of Fig. 1, Omega_D r0^D / D [cm^D]; at most V for a consistent scene."""
+        return omega_D(self.D) / self.D * self.r0**self.D
+
+    @property
+    def shell_grains(self):
+        """Number of small grains in the shell r_I < r <= r0: nu phi^D (r0_ratio^D - 1)."""
+        return self.nu * self.phi**self.D * (self.r0_ratio**self.D - 1.0)
+
+    @property
     def n(self):
         """Number density of small grains n = D nu / (Omega_D r_F^D) [cm^-D]."""
         return self.D * self.nu / (omega_D(self.D) * self.r_F**self.D)

@@ -19,7 +19,7 @@ import pandas as pd
 
 from brazilnut import (Scene, expansion_C, height, rise_velocity, settling_velocity, temperature_difference,
                        temperature_ratio)
-from brazilnut.motion import alpha
+from brazilnut.motion import density_contrast
 from brazilnut.temperature import decay_rates
 
 SCENE_KEYS = ("D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g")
@@ -365,7 +365,7 @@ def flag_alpha_dT(scenes, small):
                 for D, part in rows.groupby("D"):
                     part = part.sort_values("phi")
                     s = scene_of(part)
-                    a = np.asarray(alpha(s, form) * temperature_difference(s, field), dtype=float)
+                    a = np.asarray(density_contrast(s, field, form), dtype=float)
                     a = np.broadcast_to(a, (len(part),))
                     worst = max(worst, float(a.max()))
                     phis = part["phi"].to_numpy()
@@ -402,7 +402,6 @@ def flag_grain_sized_intruder(fig2, fig5, hour=3600.0):
 def flag_geometry(sensitivity, scenes):
     """The region of Fig. 1 must fit in the bed (Omega_D r0^D / D <= V = N / n); the shell
     r_I < r <= r0 holds nu phi^D (r0_ratio^D - 1) grains."""
-    from brazilnut.scene import omega_D
     lines, bad = [], 0
     n_rows = int(len(sensitivity))
     bad = int((~sensitivity["region_fits"].astype(bool)).sum()) if n_rows else 0
@@ -411,10 +410,9 @@ def flag_geometry(sensitivity, scenes):
     for name, rows in scenes.items():
         for D, part in rows.groupby("D"):
             s = scene_of(part)
-            region = omega_D(int(D)) / D * np.asarray(s.r0) ** D
-            bad_here = int(np.sum(region > np.asarray(s.V)))
+            bad_here = int(np.sum(np.asarray(s.region_volume) > np.asarray(s.V)))
             bad += bad_here
-            grains = np.asarray(s.nu * s.phi ** D * (s.r0_ratio ** D - 1))
+            grains = np.asarray(s.shell_grains)
             few |= bool(np.any(grains < 1))
             lines.append(f"{name} (D={D}): region larger than the bed on {bad_here}/{len(part)} rows")
             below = part["phi"].to_numpy()[grains < 1]

@@ -8,9 +8,8 @@ kept for the claims table's consistency flags.
 
 import numpy as np
 
-from brazilnut import Scene, settling_velocity, temperature_difference
-from brazilnut.motion import alpha
-from brazilnut.scene import omega_D
+from brazilnut import Scene, settling_velocity
+from brazilnut.motion import density_contrast
 
 from _common import log_to, values, write_csv
 from evidence_common import scalar_scene, tidy
@@ -24,12 +23,11 @@ rows = []
 for varied, choices in block["vary"].items():
     for value in choices:
         scene = Scene(**{**base, varied: float(value), "phi": phis})
-        fits = omega_D(scene.D) / scene.D * np.asarray(scene.r0) ** scene.D <= scene.V
+        fits = scene.region_volume <= scene.V
         for field in block["field"]:
-            dT = temperature_difference(scene, field)
             for expansion in block["expansion"]:
                 u_s = settling_velocity(scene, field, expansion)
-                a_dT = alpha(scene, expansion) * dT
+                a_dT = density_contrast(scene, field, expansion)
                 for k, phi in enumerate(phis):
                     rows.append({**base, varied: float(value), "phi": phi, "field": field,
                                  "expansion": expansion, "varied": varied, "u_s": u_s[k],
