@@ -174,7 +174,8 @@ def claim_rise_velocity_grows(fig5, fig4, phi_wide):
 
 def claim_cooke(fig4, cooke, tol_decades):
     crit = (f"with points: supported if the median |log10(z_model / z_measured)| ≤ {fmt(tol_decades)} "
-            f"(order of magnitude) at the points' times (their φ, or the closest of Fig. 4's φ when unstated)")
+            f"(order of magnitude) at the points' times (their φ, or when unstated the plotted φ nearest the "
+            f"median of Fig. 4's; Fig. 4's first field)")
     cols, verdicts = {}, {}
     for form in FORMS:
         part = fig4[fig4["expansion"] == form]
