@@ -103,6 +103,27 @@ def start_figure(snakemake, layout="constrained", margins=None, **subplots):
     return fig, axes
 
 
+def time_panels(snakemake, table, quantity, ylabel, t_unit=("s", 1.0), legend="upper left", decorate=None):
+    """Figs. 3 and 4: `quantity` against t, one panel per form of C(nu), one colour per phi,
+    one line style per field; decorate(ax, panel) adds a figure's own marks."""
+    forms = table["expansion"].unique()
+    fig, axes = start_figure(snakemake, layout="fixed", margins={"wspace": 0.26, "right": 0.97}, ncols=len(forms), squeeze=False)
+    unit, scale = t_unit
+    styles = {"linearised": "-", "exact": "--"}
+    for ax, form in zip(axes[0], forms):
+        panel = table[table["expansion"] == form]
+        for i, (phi, by_phi) in enumerate(panel.groupby("phi", sort=False)):
+            for field, curve in by_phi.groupby("field", sort=False):
+                ax.plot(curve["t"] * scale, curve[quantity], color=f"C{i}", linestyle=styles.get(field, ":"),
+                        label=f"φ = {phi:g}" + (f", {field}" if panel["field"].nunique() > 1 else ""))
+        ax.set(xlabel=f"time t [{unit}]", ylabel=ylabel, title=f"{form} C(ν)",
+               xlim=(0, panel["t"].max() * scale), ylim=(0, None))
+        if decorate is not None:
+            decorate(ax, panel)
+        ax.legend(loc=legend)
+    return fig
+
+
 def save(fig, table, snakemake):
     """Write the figure's PNG, PDF and CSV byte for byte reproducibly."""
     if fig.get_layout_engine() is not None:  # lay out once, not again for every file
