@@ -187,39 +187,33 @@ class _Failure(Exception):
     """Internal: a solver's reason for giving up (turned into a ConvergenceError)."""
 
 
-def centre_temperatures(scene, field="linearised", method="bvp", **options):
-    """(T1(0), T2(0)) [erg] by a numerical solution of Eq. (ind) / (ec1) (see the module docstring)."""
+def _solve_each(scene, field, method, options, evaluate, *extra):
+    """Solve every scene of the (broadcast) scene once and return T0 * evaluate(solution, *extra[idx])."""
     opts = _options(method, options)
-    shape, arrays = _each_scene(scene, field)
+    shape, arrays = _each_scene(scene, field, *extra)
     lam_I, lam_F, r_I, r0 = arrays[:4]
-    scene_values = dict(zip(_SCENE_FIELDS, arrays[4:]))
+    n = len(_SCENE_FIELDS)
+    scene_values = dict(zip(_SCENE_FIELDS, arrays[4:4 + n]))
+    extra = arrays[4 + n:]
     T1, T2 = np.empty(shape), np.empty(shape)
     cache = {}
     for idx in np.ndindex(shape):
         params = {k: v[idx] for k, v in scene_values.items()}
         sol = _solve_element(method, scene.D, field, lam_I[idx], lam_F[idx], r_I[idx], r0[idx],
                              params, opts, cache)
-        T1[idx], T2[idx] = sol.centre
+        T1[idx], T2[idx] = evaluate(sol, *(float(a[idx]) for a in extra))
     T0 = scene_values["T0"]
     return _out(T0 * T1), _out(T0 * T2)
+
+
+def centre_temperatures(scene, field="linearised", method="bvp", **options):
+    """(T1(0), T2(0)) [erg] by a numerical solution of Eq. (ind) / (ec1) (see the module docstring)."""
+    return _solve_each(scene, field, method, options, lambda sol: sol.centre)
 
 
 def profiles(scene, r, field="linearised", method="bvp", **options):
     """(T1(r), T2(r)) [erg] for 0 <= r <= r0 by a numerical solution; r broadcasts against the scene."""
-    opts = _options(method, options)
-    shape, arrays = _each_scene(scene, field, np.asarray(r, dtype=float))
-    lam_I, lam_F, r_I, r0 = arrays[:4]
-    scene_values = dict(zip(_SCENE_FIELDS, arrays[4:-1]))
-    rr = arrays[-1]
-    T1, T2 = np.empty(shape), np.empty(shape)
-    cache = {}
-    for idx in np.ndindex(shape):
-        params = {k: v[idx] for k, v in scene_values.items()}
-        sol = _solve_element(method, scene.D, field, lam_I[idx], lam_F[idx], r_I[idx], r0[idx],
-                             params, opts, cache)
-        T1[idx], T2[idx] = sol.at(float(rr[idx]))
-    T0 = scene_values["T0"]
-    return _out(T0 * T1), _out(T0 * T2)
+    return _solve_each(scene, field, method, options, lambda sol, rr: sol.at(rr), np.asarray(r, dtype=float))
 
 
 class _Solution:
