@@ -169,3 +169,39 @@ evidence:
     threshold_tolerance: 0.2         # apparent threshold at duran_observation_s within 20 % of phi_c
     alpha_dT_small: 0.1              # beyond this, the first order of Eq. (vol) is off
     sensitivity_phi: [4.0, 8.0, 16.0]  # phi at which the sensitivity summary compares u_s
+
+# Methods (issue 4; workflow/rules/methods.smk): the scenes of the speed/accuracy chart and
+# of the stability map. The methods' own settings (tolerances swept, repeats, work caps)
+# are in methods.smk; the scenes are here and checked by the schema like every other.
+methods:
+  speed_accuracy:
+    scene:                 # the paper's range: Fig. 3 caption values, both D, e over Fig. 2's
+      D: [2, 3]            #   0.5 ... 0.99 and phi over 1.5 ... 16; the chart's worst error
+      e: [0.5, 0.83, 0.99] #   is taken over these 18 scenes and both fields
+      nu: 0.34
+      phi: [1.5, 4.0, 16.0]
+      N: 5000.0
+      r0_ratio: 2.0
+      r_F: 0.1
+      rho: 2.7
+      T0: 30.0e+6
+      g: 100.0
+    field: [linearised, exact]
+  stability_map:
+    scene:                 # Fig. 3 caption values with N = 1e6 (issue 4), so that lambda_I <
+      D: [2, 3]            #   lambda_F over the whole grid; e and phi stated here are the
+      e: 0.83              #   caption's, and the map replaces them by the grid below
+      nu: 0.34
+      phi: 4.0
+      N: 1.0e+6
+      r0_ratio: 2.0
+      r_F: 0.1
+      rho: 2.7
+      T0: 30.0e+6
+      g: 100.0
+    field: [linearised, exact]
+    grid:                  # both logarithmic, ends included
+      one_minus_e: {start: 1.0e-12, stop: 0.7, num: 8}
+      # phi up to 2000 (issue 4: at least 1000): in 3D xi_I / xi_F ~ (phi/2)^2 / (sqrt(2) N)
+      # reaches 1 (lambda_I = lambda_F, Delta T changes sign) at phi ~ 2380 for N = 1e6
+      phi: {start: 1.1, stop: 2000.0, num: 8}

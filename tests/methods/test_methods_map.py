@@ -13,7 +13,7 @@ import mp_reference as mpr
 from conftest import FIG3, ROOT
 from stability_map_status import classify
 
-# The grid of figures/stability_map (workflow/rules/methods.smk, STABILITY): 1 - e and phi
+# The grid of figures/stability_map (config/config.yaml, methods.stability_map): 1 - e and phi
 # logarithmic, Fig. 3 scene with N = 1e6.
 ONE_MINUS_E = np.geomspace(1e-12, 0.7, 8)
 PHI = np.geomspace(1.1, 2000.0, 8)
@@ -88,7 +88,7 @@ def test_map_reference_agrees_with_the_independent_tests_reference():
 def test_committed_stability_map_is_the_grid_checked_here_and_closed_form_is_ok_on_it():
     """figures/stability_map.csv as built: its grid is the one the test above evaluates, and
     every closed-form row of it is `ok` (the test above alone would keep passing on a stale
-    copy of the grid if methods.smk's STABILITY changed)."""
+    copy of the grid if config methods.stability_map changed)."""
     import pandas as pd
 
     path = ROOT / "figures" / "stability_map.csv"

@@ -83,9 +83,11 @@ def test_good_override_from_the_command_line_is_read_as_a_number(tree):
 def test_committed_config_states_all_ten_keys_of_every_scene():
     jsonschema.validate(CONFIG, SCHEMA)
     scenes = {name: block["scene"] for name, block in CONFIG.items() if "scene" in block}
-    # the evidence stage (issue 5) keeps its scenes one level down, under evidence.<figure>
-    scenes.update({f"evidence.{name}": block["scene"] for name, block in CONFIG.get("evidence", {}).items()
-                   if isinstance(block, dict) and "scene" in block})
+    # the evidence (issue 5) and methods (issue 4) stages keep theirs one level down
+    for stage in ("evidence", "methods"):
+        scenes.update({f"{stage}.{name}": block["scene"] for name, block in CONFIG.get(stage, {}).items()
+                       if isinstance(block, dict) and "scene" in block})
+    assert {"methods.speed_accuracy", "methods.stability_map"} <= set(scenes)
     assert set(PAPER) <= set(scenes)
     for figure, scene in scenes.items():
         assert list(scene) == ["D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g"], figure

@@ -10,20 +10,17 @@
 #       results/methods/stability_map_D{D}.csv
 #   figures: figures/speed_accuracy.{png,pdf,csv}, figures/stability_map.{png,pdf,csv}
 #
-# The settings live here, not in config/config.yaml: they describe the benchmark, not a
-# scene of the paper. Every value reaches its job as params, so editing one reruns
-# exactly the jobs that read it. Budget: both figures in < 3 minutes on two cores.
+# The scenes (and the map's grid) are in config/config.yaml under `methods:`, checked by
+# the schema like every scene; the methods' own settings (what is swept, repeats, caps)
+# live here. Every value reaches its job as params, so editing one reruns exactly the
+# jobs that read it. Budget: both figures in < 3 minutes on two cores.
 
-METHODS_SCENE = {  # Fig. 3 caption (aluminium, r_F = 0.1 cm, e = 0.83, nu = 0.34, ...)
-    "D": 2, "e": 0.83, "nu": 0.34, "phi": 4.0, "N": 5000.0, "r0_ratio": 2.0,
-    "r_F": 0.1, "rho": 2.7, "T0": 30.0e6, "g": 100.0,
-}
+METHODS_CONFIG = config["methods"]
 
 SPEED = {
-    # the fixed set of scenes the chart's worst relative error is taken over: the paper's
-    # range (Fig. 2: e from 0.5 to 0.99, phi from 1 to 16; both D; both fields)
-    "scene": dict(METHODS_SCENE, D=[2, 3], e=[0.5, 0.83, 0.99], phi=[1.5, 4.0, 16.0]),
-    "field": ["linearised", "exact"],
+    # the fixed set of scenes the chart's worst relative error is taken over (config)
+    "scene": METHODS_CONFIG["speed_accuracy"]["scene"],
+    "field": METHODS_CONFIG["speed_accuracy"]["field"],
     # z(t) at t = tau_r * 10^k: short times (where z cancels) to long (z ~ u_s t)
     "log10_t_over_tau_r": [-4.0, -3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0],
     "tau": {  # method -> keyword -> values swept (closed forms take none)
@@ -44,13 +41,11 @@ SPEED = {
 }
 
 STABILITY = {
-    # Fig. 3 scene with N = 1e6, so that lambda_I < lambda_F over the whole grid
-    "scene": dict(METHODS_SCENE, N=1.0e6),
-    "field": ["linearised", "exact"],
-    "one_minus_e": {"start": 1e-12, "stop": 0.7, "num": 8},  # logarithmic
-    "phi": {"start": 1.1, "stop": 2000.0, "num": 8},          # logarithmic; >= 1000 (issue 4)
-    # phi_max = 2000: in 3D xi_I / xi_F ~ (phi/2)^2 / (sqrt(2) N) reaches 1 (lambda_I = lambda_F,
-    # Delta T changes sign) at phi ~ 2380 for N = 1e6; beyond it the premise lambda_I < lambda_F fails
+    # the map's scene and its logarithmic (1 - e, phi) grid (config), for each D of the scene
+    "scene": METHODS_CONFIG["stability_map"]["scene"],
+    "field": METHODS_CONFIG["stability_map"]["field"],
+    "one_minus_e": METHODS_CONFIG["stability_map"]["grid"]["one_minus_e"],
+    "phi": METHODS_CONFIG["stability_map"]["grid"]["phi"],
     "ok_rtol": 1e-8,  # `ok` means a relative error <= ok_rtol against the reference
     "methods": {  # the tightest setting of each iterative method; work capped, never hangs
         "closed-form": {},
@@ -61,7 +56,8 @@ STABILITY = {
     },
 }
 
-METHODS_DIMS = [2, 3]
+METHODS_DIMS = [int(D) for D in (STABILITY["scene"]["D"] if isinstance(STABILITY["scene"]["D"], list)
+                                  else [STABILITY["scene"]["D"]])]
 METHODS_REFERENCE = "workflow/scripts/mp_reference.py"
 METHODS_STATUS = "workflow/scripts/stability_map_status.py"
 

@@ -14,6 +14,7 @@ properties:
   fig4_height: {$ref: "#/$defs/figure"}
   fig5_settling: {$ref: "#/$defs/figure"}
   evidence: {$ref: "#/$defs/evidence"}
+  methods: {$ref: "#/$defs/methods"}
 
 $defs:
   not_nan:
@@ -337,3 +338,43 @@ $defs:
       g: {$ref: "#/$defs/scene/properties/g"}
     allOf:
       - {$ref: "#/$defs/scene/allOf/0"}
+
+  # ---- methods (issue 4; workflow/rules/methods.smk) ---------------------------------
+  methods:
+    description: "the scenes of the speed/accuracy chart and the stability map (issue 4)"
+    type: object
+    additionalProperties: false
+    required: [speed_accuracy, stability_map]
+    properties:
+      speed_accuracy:
+        type: object
+        additionalProperties: false
+        required: [scene, field]
+        properties:
+          scene: {$ref: "#/$defs/scene"}
+          field: {$ref: "#/$defs/evidence_fields"}
+      stability_map:
+        type: object
+        additionalProperties: false
+        required: [scene, field, grid]
+        properties:
+          scene: {$ref: "#/$defs/scene"}
+          field: {$ref: "#/$defs/evidence_fields"}
+          grid:
+            description: "the map's logarithmic grid: one_minus_e and phi as {start, stop, num}, ends included"
+            type: object
+            additionalProperties: false
+            required: [one_minus_e, phi]
+            properties:
+              one_minus_e:
+                description: "1 - e: {start, stop, num} with 0 < start < stop < 1"
+                $ref: "#/$defs/range"
+                properties:
+                  start: {exclusiveMinimum: 0, exclusiveMaximum: 1}
+                  stop: {exclusiveMinimum: 0, exclusiveMaximum: 1}
+              phi:
+                description: "size ratio phi: {start, stop, num} with 0 < start < stop < inf"
+                $ref: "#/$defs/range"
+                properties:
+                  start: {exclusiveMinimum: 0}
+                  stop: {exclusiveMinimum: 0}
