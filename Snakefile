@@ -30,8 +30,9 @@ OTHER = []  # figures beyond the paper's: `all` builds them, `paper` does not
 EXTRA = []  # other files `all` builds
 
 # Optional stages, included once they exist; their figure names are fixed by their issues.
-# Issue 4, methods: speed/accuracy chart and stability map (settings in methods.smk).
-if Path(workflow.basedir, "workflow/rules/methods.smk").exists():
+# Issue 4, methods: speed/accuracy chart and stability map, enabled by its block `methods:`
+# in the config (scenes there, the methods' settings in methods.smk).
+if Path(workflow.basedir, "workflow/rules/methods.smk").exists() and "methods" in config:
 
     include: "workflow/rules/methods.smk"
 
