@@ -1,0 +1,12 @@
+"""The discrete-element (DEM) measurement of a vibrated bed with one intruder, by LAMMPS.
+
+``bed``: the scene of one run and its derived numbers (masses, contact time, timestep,
+amplitude) with the checks that refuse a bed the measurement cannot use;
+``lammps_input``: the LAMMPS input script of a run; ``analysis``: what a run measures,
+from its frames. Running the engine and reading its files is the workflow's job
+(workflow/scripts/common/lammps.py), not the library's.
+"""
+
+from .bed import Bed
+
+__all__ = ["Bed"]
