@@ -205,3 +205,66 @@ methods:
       # phi up to 2000 (issue 4: at least 1000): in 3D xi_I / xi_F ~ (phi/2)^2 / (sqrt(2) N)
       # reaches 1 (lambda_I = lambda_F, Delta T changes sign) at phi ~ 2380 for N = 1e6
       phi: {start: 1.1, stop: 2000.0, num: 8}
+
+# The DEM stage (workflow/rules/dem.smk; `snakemake dem` or `make dem` runs it, `all` only
+# draws its committed data in data/dem/). A vibrated bed of inelastic beads with one
+# intruder, measured by LAMMPS: not Duran et al.'s experiment, a simulation of one.
+# `defaults` holds every bed key; each geometry overrides some and lists its phi and seeds
+# (one run, one Snakemake job, per phi and seed). CGS units.
+dem:
+  engine:
+    ranks: 1               # MPI ranks per run (mpiexec from the mpich wheel); threads of the job
+  defaults:
+    D: 2
+    e: 0.85                # Fig. 5 material: aluminium beads, e = 0.85 (grain-grain and grain-wall)
+    contact: hooke         # LAMMPS pair_style granular normal model, damping coeff_restitution
+    kn: 1.0e+6             # dyn/cm; overlap under a 14-layer column ~1e-3 d, at 50 cm/s ~2 % of d
+    tangential: linear_history
+    kt_ratio: 0.2857142857142857  # k_t = (2/7) k_n
+    friction: 0.5          # Coulomb friction coefficient (aluminium on aluminium is 0.4-1)
+    r_F: 0.1               # cm, 2 mm beads (the Fig. 3 caption's r_F)
+    rho: 2.7               # g/cm^3, aluminium
+    polydispersity: 0.1    # diameters uniform on d (1 -+ 0.1): no crystal in 2D
+    width: 24              # grains; >= 4 r0 = 8 r_I (16 at phi = 4)
+    depth: 14              # layers poured; >= 3 intruder diameters (12 at phi = 4)
+    sides: periodic        # no side walls: no wall-driven convection
+    floor: rough           # a layer of grains glued to the vibrated floor
+    f_hz: 10.0             # chosen from the scan below (README, "The DEM stage"): the largest
+    Gamma: 2.5             #   rise of the phi = 4 intruder; Gamma = A (2 pi f)^2 / g (A = 3.1 d)
+    sim_time_s: 5.0        # vibrated time, after settle_time_s of settling (the rise takes ~2 s)
+    settle_time_s: 0.3
+    dt_fraction: 0.05      # dt = 0.05 binary contact times (20 steps per contact)
+    frames_per_period: 8   # frames at fixed phases 0, 1/8, ... of the drive
+    lattice_spacing: 1.05  # poured lattice, in largest grain diameters (>= 1: no overlaps)
+    g: 981.0
+  geometries:
+    2d:                    # the paper's geometry (Figs. 3-5, Duran's and Cooke's cells)
+      phi: [1.0, 1.5, 2.0, 3.0, 4.0]
+      seeds: [1, 2, 3, 4, 5]
+    2d_walls:              # the Hele-Shaw experiments had walls: how much convection adds
+      sides: walls
+      phi: [4.0]
+      seeds: [1, 2, 3, 4, 5]
+    2d_dt_half:            # convergence: half the timestep (against 2d at phi = 4)
+      dt_fraction: 0.025
+      phi: [4.0]
+      seeds: [1, 2, 3]
+    2d_kn_double:          # convergence: twice the stiffness
+      kn: 2.0e+6
+      phi: [4.0]
+      seeds: [1, 2, 3]
+    3d:                    # only in D = 3 does the model's u_s have consistent units; a small
+      D: 3                 #   periodic box (8 x 8 grains, 8 layers: ~290 grains) and phi <= 2,
+      width: 8             #   so that the sweep fits in its time (README, "The DEM stage")
+      depth: 8
+      sim_time_s: 4.0
+      phi: [1.0, 1.5, 2.0]
+      seeds: [1, 2, 3]
+  scan:                    # how f and Gamma were chosen: the phi = 4 intruder's rise, one seed
+    phi: 4.0               #   each, at these (f [Hz], Gamma), the other keys as in defaults
+    seed: 1
+    sim_time_s: 3.0
+    points: [[7.0, 1.5], [7.0, 2.5], [10.0, 2.0], [10.0, 2.5], [10.0, 3.0], [15.0, 2.0], [15.0, 2.5], [20.0, 3.0]]
+  analysis:
+    transient_s: 0.2       # measured from here on (two periods of start-up)
+    r0_ratio: 2.0          # r0 = 2 r_I, the paper's: far = beyond r0, shell = r_I < r < r0

@@ -113,8 +113,10 @@ def config_problem(error, schema):
     if error.validator == "required":
         missing = next(key for key in error.validator_value if key not in error.instance)
         return f"{where} has no key {missing!r} ({_description(schema, path + [missing])})"
-    if error.validator == "additionalProperties":
-        known = error.schema.get("properties", {})
+    if error.validator in ("additionalProperties", "unevaluatedProperties"):
+        known = dict(error.schema.get("properties", {}))
+        if "$ref" in error.schema:  # keys allowed through a reference count too
+            known.update(schema["$defs"][error.schema["$ref"].rsplit("/", 1)[1]].get("properties", {}))
         unknown = sorted(set(error.instance) - set(known), key=str)[0]
         hint = ""
         if not path and unknown in SCENE_KEYS:

@@ -15,6 +15,7 @@ properties:
   fig5_settling: {$ref: "#/$defs/figure"}
   evidence: {$ref: "#/$defs/evidence"}
   methods: {$ref: "#/$defs/methods"}
+  dem: {$ref: "#/$defs/dem"}
 
 $defs:
   not_nan:
@@ -378,3 +379,84 @@ $defs:
                 properties:
                   start: {exclusiveMinimum: 0}
                   stop: {exclusiveMinimum: 0}
+
+  # ---- DEM stage (workflow/rules/dem.smk) ---------------------------------------------
+  # Types and ranges here; brazilnut.dem.Bed checks what depends on several keys (the bed
+  # large enough for phi, the timestep below the stable limit) when the workflow is parsed.
+  dem_bed:
+    type: object
+    properties:
+      D: {description: "dimension of the bed: 2 or 3", enum: [2, 3]}
+      e: {description: "normal restitution coefficient: 0 < e <= 1", type: number, exclusiveMinimum: 0, maximum: 1}
+      contact: {description: "normal contact model of pair_style granular: hooke", enum: [hooke]}
+      kn: {description: "normal stiffness [dyn/cm]: 0 < kn < inf", type: number, $ref: "#/$defs/positive"}
+      tangential: {description: "tangential model: linear_history or linear_nohistory", enum: [linear_history, linear_nohistory]}
+      kt_ratio: {description: "k_t / k_n: 0 < kt_ratio <= 1", type: number, exclusiveMinimum: 0, maximum: 1}
+      friction: {description: "Coulomb friction coefficient: 0 <= friction < inf", type: number, minimum: 0, maximum: 1.0e+300}
+      r_F: {description: "mean grain radius [cm]: 0 < r_F < inf", type: number, $ref: "#/$defs/positive"}
+      rho: {description: "material density [g/cm^3]: 0 < rho < inf", type: number, $ref: "#/$defs/positive"}
+      polydispersity: {description: "relative half-width of the diameters: 0 <= p < 0.5", type: number, minimum: 0, exclusiveMaximum: 0.5}
+      width: {description: "cell width in grain diameters: an integer >= 1", type: integer, minimum: 1}
+      depth: {description: "layers of grains poured: an integer >= 1", type: integer, minimum: 1}
+      sides: {description: "side boundary: periodic or walls", enum: [periodic, walls]}
+      floor: {description: "floor: rough (glued grains) or flat", enum: [rough, flat]}
+      f_hz: {description: "drive frequency [Hz]: 0 < f < inf", type: number, $ref: "#/$defs/positive"}
+      Gamma: {description: "dimensionless acceleration A (2 pi f)^2 / g: Gamma > 1", type: number, exclusiveMinimum: 1, maximum: 1.0e+300}
+      sim_time_s: {description: "vibrated time [s]: 0 < t < inf", type: number, $ref: "#/$defs/positive"}
+      settle_time_s: {description: "settling time before the drive [s]: 0 <= t < inf", type: number, minimum: 0, maximum: 1.0e+300}
+      dt_fraction: {description: "timestep / binary contact time: 0 < dt_fraction < stable limit (about 0.64)", type: number, $ref: "#/$defs/positive"}
+      frames_per_period: {description: "frames at fixed phases per drive period: an integer >= 2", type: integer, minimum: 2}
+      lattice_spacing: {description: "poured lattice spacing in largest grain diameters: >= 1", type: number, minimum: 1, maximum: 1.0e+300}
+      g: {description: "gravity [cm/s^2]: 0 < g < inf", type: number, $ref: "#/$defs/positive"}
+  dem:
+    description: "the DEM stage: engine, default bed, geometries (each with phi and seeds), analysis"
+    type: object
+    additionalProperties: false
+    required: [engine, defaults, geometries, analysis]
+    properties:
+      engine:
+        type: object
+        additionalProperties: false
+        required: [ranks]
+        properties:
+          ranks: {description: "MPI ranks per run: an integer >= 1", type: integer, minimum: 1}
+      defaults:
+        $ref: "#/$defs/dem_bed"
+        unevaluatedProperties: false
+        required: [D, e, contact, kn, tangential, kt_ratio, friction, r_F, rho, polydispersity, width, depth,
+                   sides, floor, f_hz, Gamma, sim_time_s, settle_time_s, dt_fraction, frames_per_period,
+                   lattice_spacing, g]
+      geometries:
+        description: "named beds: each overrides keys of defaults and lists phi and seeds"
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9]+(_[A-Za-z0-9]+)*$"}
+        additionalProperties:
+          type: object
+          required: [phi, seeds]
+          $ref: "#/$defs/dem_bed"
+          unevaluatedProperties: false
+          properties:
+            phi: {description: "intruder size ratios: a non-empty list of numbers >= 1", type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 1, maximum: 1.0e+300}}
+            seeds: {description: "seeds: a non-empty list of distinct positive integers", type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
+      scan:
+        description: "the (f, Gamma) scan that chose the drive: phi, seed, sim_time_s, points [[f_hz, Gamma], ...]"
+        type: object
+        additionalProperties: false
+        required: [phi, seed, sim_time_s, points]
+        properties:
+          phi: {description: "the scanned intruder's phi: >= 1", type: number, minimum: 1, maximum: 1.0e+300}
+          seed: {description: "seed: a positive integer", type: integer, minimum: 1}
+          sim_time_s: {description: "vibrated time [s]: 0 < t < inf", type: number, $ref: "#/$defs/positive"}
+          points:
+            description: "pairs [f_hz, Gamma] with f > 0 and Gamma > 1"
+            type: array
+            minItems: 1
+            items: {type: array, minItems: 2, maxItems: 2, prefixItems: [{type: number, exclusiveMinimum: 0}, {type: number, exclusiveMinimum: 1}]}
+      analysis:
+        type: object
+        additionalProperties: false
+        required: [transient_s, r0_ratio]
+        properties:
+          transient_s: {description: "start of the measured part [s]: 0 <= t < inf", type: number, minimum: 0, maximum: 1.0e+300}
+          r0_ratio: {description: "r0 / r_I of the shell and far regions: 1 < r0_ratio < inf", type: number, exclusiveMinimum: 1, maximum: 1.0e+300}
