@@ -7,9 +7,13 @@ BIN := $(VENV)/bin
 # Newer than the lock and pyproject.toml while .venv is up to date: nothing to reinstall.
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lock
+.PHONY: all test lock dem
 all: $(STAMP)
 	$(BIN)/snakemake --cores all
+
+# The DEM sweep (LAMMPS, tens of minutes): reruns only the runs it lacks, publishes data/dem/.
+dem: $(STAMP)
+	$(BIN)/snakemake --cores all --keep-going dem
 
 test: $(STAMP)
 	$(BIN)/python -m pytest tests -q

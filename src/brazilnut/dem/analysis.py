@@ -218,57 +218,71 @@ def bed_surface(frames: Frames, per_layer: int) -> np.ndarray:
     return np.sort(tops, axis=1)[:, -k:].mean(axis=1)
 
 
-def measure(frames: Frames, *, r_I: float, r0: float, d: float, per_layer: int, frames_per_period: int,
-            transient_s: float, profile_top: float):
-    """Everything one run measures.
-
-    Returns (summary, trajectory, profile): ``summary`` a dict of scalars with their
-    standard errors; ``trajectory`` a dict of arrays, one row per two-period window
-    (t, z at phase 0, cycle-averaged z, the bed's surface, and the local fields averaged
-    over the window); ``profile`` a dict of arrays, T(h) and nu(h) over the measured part.
+def rise(tw: np.ndarray, zw: np.ndarray, sw: np.ndarray, *, r_I: float, d: float, transient_s: float) -> dict:
+    """The intruder's rise from its cycle-averaged height zw(tw) and the bed's surface sw(tw).
 
     The measured part starts after ``transient_s`` and ends with the run, or when the
     intruder has reached the surface (its top within one grain diameter ``d`` of the top
-    layer's mean top). The rising part is where the intruder climbs: from ``transient_s``
-    until the cycle-averaged z first comes within 10 % of its final level (the median of
-    the measured part's last half) or of the surface. The rise velocity is the
-    least-squares slope of the cycle-averaged z over the rising part (its error the fit's
-    standard error, which ignores correlations between windows; the seeds' spread is the
-    error the stage reports for a phi). An intruder that climbs less than ``d`` has no
-    rising part: its slope is taken over the whole measured part.
+    layer's mean top). The climb is from the start level (the mean of the measured part's
+    first three windows) to the final level (the median of its last half, or the height
+    where the intruder reached the surface). The rising part is where the intruder climbs:
+    from ``transient_s`` until the cycle-averaged z first comes within 10 % of the final level. The rise
+    velocity is the least-squares slope of the cycle-averaged z over the rising part (its
+    error the fit's standard error, which ignores correlations between windows; the seeds'
+    spread is the error the stage reports for a phi). An intruder that climbs less than
+    ``d`` has no rising part: its slope is taken over the whole measured part.
     """
-    window = 2 * frames_per_period
-    z = frames.pos[:, frames.intruder, -1]
-    tw, zw = window_average(frames.t, z, window)
-    z_phase = z[: len(tw) * window : window]
-    _, sw = window_average(frames.t, bed_surface(frames, per_layer), window)
     measured = tw >= transient_s
     reached = np.nonzero((zw + r_I >= sw - d) & measured)[0]
     t_surface = float(tw[reached[0]]) if len(reached) else math.nan
     end = t_surface if len(reached) else float(tw[-1])
     measured &= tw <= end
     zm = zw[measured]
+    if len(zm) < 3:  # too short a run to say anything about a rise
+        nan = math.nan
+        return {"rise_velocity_cm_s": nan, "rise_velocity_err": nan, "rise_height_cm": nan, "z_start_cm": nan,
+                "z_final_cm": nan, "t_rise_end_s": nan, "t_surface_s": t_surface, "surface_cm": nan,
+                "measured_from_s": float(transient_s), "measured_to_s": end}
     z_start = float(zm[:3].mean())
     z_final = float(zw[reached[0]]) if len(reached) else float(np.median(zm[len(zm) // 2:]))
-    rise = z_final - z_start
+    climb = z_final - z_start
     rising = measured.copy()
-    if rise >= d:
-        climbed = np.nonzero(measured & (zw >= z_start + 0.9 * rise))[0]
+    if climb >= d:
+        climbed = np.nonzero(measured & (zw >= z_start + 0.9 * climb))[0]
         rising &= tw <= tw[climbed[0]]
     velocity, velocity_err = linear_fit(tw[rising], zw[rising])
-    summary = {"rise_velocity_cm_s": velocity, "rise_velocity_err": velocity_err, "rise_height_cm": rise,
-               "z_start_cm": z_start, "z_final_cm": z_final, "t_rise_end_s": float(tw[rising][-1]),
-               "t_surface_s": t_surface, "surface_cm": float(np.median(sw[measured])),
-               "measured_from_s": float(transient_s), "measured_to_s": end}
+    return {"rise_velocity_cm_s": velocity, "rise_velocity_err": velocity_err, "rise_height_cm": climb,
+            "z_start_cm": z_start, "z_final_cm": z_final, "t_rise_end_s": float(tw[rising][-1]),
+            "t_surface_s": t_surface, "surface_cm": float(np.median(sw[measured])),
+            "measured_from_s": float(transient_s), "measured_to_s": end}
 
+
+def measure(frames: Frames, *, r_I: float, r0: float, d: float, per_layer: int, frames_per_period: int,
+            transient_s: float, profile_top: float):
+    """Everything one run measures.
+
+    Returns (summary, trajectory, profile): ``summary`` a dict of scalars with their
+    standard errors (the rise, see :func:`rise`; the local fields of :func:`local_fields`
+    averaged over the measured part, with block errors); ``trajectory`` a dict of arrays,
+    one row per two-period window (t, z at phase 0, cycle-averaged z, the bed's surface,
+    and the local fields averaged over the window); ``profile`` a dict of arrays, T(h) and
+    nu(h) over the measured part.
+    """
+    window = 2 * frames_per_period
+    z = frames.pos[:, frames.intruder, -1]
+    tw, zw = window_average(frames.t, z, window)
+    z_phase = z[: len(tw) * window : window]
+    _, sw = window_average(frames.t, bed_surface(frames, per_layer), window)
+    summary = rise(tw, zw, sw, r_I=r_I, d=d, transient_s=transient_s)
+    in_window = (frames.t >= transient_s) & (frames.t <= summary["measured_to_s"])
     local = local_fields(frames, r_I, r0)
-    in_window = (frames.t >= transient_s) & (frames.t <= end)
     for name, series in local.items():
         unit = "_erg" if name.startswith("T_") else ""
         mean, err = block_mean(series[in_window])
         summary[f"{name}{unit}"] = mean
         summary[f"{name}_err"] = err
-    trajectory = {"t": tw, "z_phase0": z_phase, "z_mean": zw, "surface": sw}
+    _, gw = window_average(frames.t, frames.pos[:, frames.grains, -1].mean(axis=1), window)
+    trajectory = {"t": tw, "z_phase0": z_phase, "z_mean": zw, "surface": sw, "z_grains": gw}
     for name, series in local.items():
         trajectory[name] = window_average(frames.t, series, window)[1]
     sub = Frames(t=frames.t[in_window], pos=frames.pos[in_window], vel=frames.vel[in_window],
