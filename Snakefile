@@ -46,6 +46,15 @@ if Path(workflow.basedir, "workflow/rules/evidence.smk").exists() and "evidence"
     OTHER += ["observation_threshold", "sensitivity", "model_error"]
     EXTRA += ["figures/claims.md"]
 
+# The DEM stage, enabled by its block `dem:` in the config. `snakemake dem` runs LAMMPS and
+# publishes into data/dem/; `all` only draws the committed data there.
+if "dem" in config:
+
+    include: "workflow/rules/dem.smk"
+    include: "workflow/rules/dem_plot.smk"
+
+    OTHER += ["dem_rise", "dem_fields", "dem_cost"]
+
 
 localrules:
     paper,
