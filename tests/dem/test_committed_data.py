@@ -1,0 +1,97 @@
+"""The committed DEM data: every run the config asks for is there with its errors and its
+provenance (the input script it ran, which the config regenerates byte for byte), and a
+committed input reruns: its first steps reproduce the committed start of the run."""
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from brazilnut.dem import Bed, lammps_input
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / "data" / "dem"
+sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+from common import lammps  # noqa: E402
+from common.dem_data import BED_KEYS, is_scan, sweep  # noqa: E402
+
+RUNS = pd.read_csv(DATA / "runs.csv")
+CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["dem"]
+
+
+def bed_of(row) -> Bed:
+    keys = {k: row[k] for k in (*BED_KEYS, "phi", "seed")}
+    for k in ("D", "width", "depth", "frames_per_period", "seed"):
+        keys[k] = int(keys[k])
+    return Bed(**keys)
+
+
+def test_the_committed_runs_are_the_sweep_the_config_asks_for():
+    assert sorted(RUNS["run"]) == sorted(sweep(CONFIG))
+    for run, (geometry, keys) in sweep(CONFIG).items():
+        row = RUNS.set_index("run").loc[run]
+        assert row["geometry"] == geometry
+        for k, v in keys.items():
+            assert row[k] == v, (run, k)
+
+
+def test_enough_seeds_and_size_ratios_for_error_bars():
+    main = RUNS[RUNS["geometry"] == "2d"]
+    assert 1.0 in set(main["phi"]) and main["phi"].nunique() >= 5
+    assert (main.groupby("phi")["seed"].nunique() >= 5).all()
+    three = RUNS[RUNS["geometry"] == "3d"]
+    assert three["phi"].nunique() >= 3 and (three.groupby("phi")["seed"].nunique() >= 3).all()
+    assert (RUNS[RUNS["geometry"] == "2d_walls"]["phi"] == 4.0).any()
+
+
+@pytest.mark.parametrize("column", ["rise_velocity_err", "T_far_err", "nu_far_err", "T_shell_err", "nu_shell_err",
+                                    "T_intruder_err"])
+def test_every_measurement_carries_a_positive_error(column):
+    main = RUNS[~RUNS["geometry"].map(is_scan)]
+    values = main[column].to_numpy(float)
+    assert np.all(np.isfinite(values) & (values > 0)), main.loc[~(values > 0), "run"].tolist()
+
+
+def test_every_run_row_is_its_input_script_regenerated_from_the_row():
+    for _, row in RUNS.iterrows():
+        committed = (ROOT / row["input"]).read_text()
+        assert lammps_input.render(bed_of(row), row["run"]) == committed, row["run"]
+        assert row["dt_s"] == pytest.approx(bed_of(row).dt, rel=1e-9)
+
+
+def test_every_run_has_its_trajectory_start_and_profile():
+    profiles = pd.read_csv(DATA / "profiles.csv")
+    assert set(profiles["run"]) == set(RUNS["run"])
+    for run in RUNS["run"]:
+        traj = pd.read_csv(DATA / "trajectories" / f"{run}.csv")
+        assert len(traj) >= 5 and traj["z_mean"].notna().all()
+        assert (DATA / "trajectories" / f"{run}.start.csv").exists()
+
+
+def test_a_committed_input_reruns_its_first_steps(tmp_path):
+    """The first START_STEPS of the first 2D run, rerun now, against the committed start.
+
+    A short horizon only: chaos and libm differences make long horizons diverge."""
+    row = RUNS[RUNS["geometry"] == "2d"].iloc[0]
+    run = row["run"]
+    text = (ROOT / row["input"]).read_text()
+    first_run = f"run             {lammps_input.START_STEPS}\n"
+    head = text[: text.index(first_run) + len(first_run)]
+    (tmp_path / f"in.{run}").write_text(head)
+    with open(tmp_path / "log.txt", "w") as log:
+        lammps.run(tmp_path / f"in.{run}", log)
+    steps, now = lammps.read_dump(tmp_path / f"start.{run}", lammps_input.START_COLUMNS[int(row["D"])])
+    committed = pd.read_csv(DATA / "trajectories" / f"{run}.start.csv")
+    columns = list(lammps_input.START_COLUMNS[int(row["D"])])
+    then = committed[columns].to_numpy(float).reshape(now.shape)
+    assert np.array_equal(committed["step"].unique(), steps)
+    assert np.array_equal(now[..., :2], then[..., :2])  # the same atoms, ids and types
+    D = int(row["D"])
+    np.testing.assert_allclose(now[..., 2:2 + D], then[..., 2:2 + D], rtol=0, atol=1e-9)  # cm
+    np.testing.assert_allclose(now[..., 2 + D:], then[..., 2 + D:], rtol=1e-6, atol=1e-8)  # cm/s
+    assert np.abs(now[-1, :, 2:2 + D] - now[0, :, 2:2 + D]).max() > 1e-4  # the grains did move
