@@ -1,5 +1,8 @@
 # `make` builds every figure; `make test` runs every test. Both create .venv on first use
 # (pinned versions from requirements.lock, then this package in editable mode).
+# `make check-figures` rebuilds every figure in figure-check/build/ and reports which moved
+# against the committed figures/ (figure-check/index.html; exit 1 if any changed);
+# `make update-figures` accepts them (copies them over figures/).
 
 PYTHON ?= python3
 VENV := .venv
@@ -7,12 +10,18 @@ BIN := $(VENV)/bin
 # Newer than the lock and pyproject.toml while .venv is up to date: nothing to reinstall.
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lock
+.PHONY: all test lock check-figures update-figures
 all: $(STAMP)
 	$(BIN)/snakemake --cores all
 
 test: $(STAMP)
 	$(BIN)/python -m pytest tests -q
+
+check-figures: $(STAMP)
+	$(BIN)/python workflow/scripts/check_figures.py
+
+update-figures: $(STAMP)
+	$(BIN)/python workflow/scripts/check_figures.py --update
 
 $(STAMP): requirements.lock pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)

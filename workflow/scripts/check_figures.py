@@ -1,0 +1,156 @@
+"""`make check-figures`: rebuild every figure of `all` in a scratch copy of the repository and
+compare it with the committed one; `make update-figures` (--update) accepts the new ones.
+
+The scratch copy is figure-check/build/: the files git knows of (tracked, with their
+working-tree changes, and untracked ones not ignored), figures/ left out, built there by
+Snakemake with this interpreter. The committed figures/ is only read, never written, unless
+--update is given. The report goes to figure-check/index.html (with the committed, new and
+difference images beside it) and, as a table, to the terminal. Exit status: 0 when every
+figure is identical or within its tolerance (config/figure_check.yaml), 1 otherwise.
+The comparison itself is common/figure_diff.py, which the tests use too.
+"""
+
+import argparse
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import figure_diff  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+# Never copied into the scratch tree: what a build makes, and the environment.
+SKIP = {".git", ".venv", "figures", "results", "logs", ".snakemake", "figure-check", "__pycache__",
+        ".pytest_cache", ".hypothesis"}
+
+
+def tree_files(root: Path) -> list[str]:
+    """The repository's files as a build sees them: git's tracked and untracked-but-not-ignored
+    files (or, outside a git checkout, every file), outputs and environments left out."""
+    try:
+        listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                                cwd=root, capture_output=True, check=True).stdout.decode().split("\0")
+    except (OSError, subprocess.CalledProcessError):
+        listed = [str(p.relative_to(root)) for p in root.rglob("*") if p.is_file()]
+    return sorted(name for name in set(listed)
+                  if name and Path(name).parts[0] not in SKIP and not set(Path(name).parts) & {"__pycache__"}
+                  and (root / name).is_file())
+
+
+def fingerprint(root: Path, names: list[str]) -> str:
+    digest = hashlib.sha256()
+    for name in names:
+        digest.update(name.encode() + b"\0" + (root / name).read_bytes() + b"\0")
+    return digest.hexdigest()
+
+
+def build(root: Path, scratch: Path, cores: str, reuse: bool) -> bool:
+    """Every figure of `all` built in scratch from a copy of root; True when Snakemake succeeded.
+    With reuse, a previous scratch build of the same files is kept."""
+    names = tree_files(root)
+    stamp = scratch / ".fingerprint"
+    print_ = fingerprint(root, names)
+    if reuse and stamp.is_file() and stamp.read_text() == print_ and (scratch / "figures").is_dir():
+        print(f"figure check: reusing the build in {scratch.relative_to(root)} (same files)", flush=True)
+        return (scratch / ".succeeded").is_file()
+    if scratch.exists():
+        shutil.rmtree(scratch)
+    for name in names:
+        (scratch / name).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(root / name, scratch / name)
+    print(f"figure check: building every figure of `all` in {scratch.relative_to(root)}/ "
+          f"(log: {scratch.relative_to(root)}/snakemake.log)", flush=True)
+    env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}")
+    env.pop("SNAKEMAKE_PROFILE", None)
+    with open(scratch / "snakemake.log", "w") as log:
+        done = subprocess.run([sys.executable, "-m", "snakemake", "--cores", cores, "--keep-going", "all"],
+                              cwd=scratch, env=env, stdout=log, stderr=subprocess.STDOUT)
+    stamp.write_text(print_)
+    if done.returncode == 0:
+        (scratch / ".succeeded").touch()
+    else:
+        tail = (scratch / "snakemake.log").read_text(errors="replace").splitlines()[-25:]
+        print("figure check: Snakemake failed; figures it did not build are reported as not built.\n    "
+              + "\n    ".join(tail), file=sys.stderr)
+    return done.returncode == 0
+
+
+def write_report(checks, committed: Path, new: Path, out: Path) -> Path:
+    """out/index.html with the committed, new and difference PNGs copied beside it."""
+    for folder in ("committed", "new", "diff"):
+        shutil.rmtree(out / folder, ignore_errors=True)
+        (out / folder).mkdir(parents=True)
+    images = {}
+    for check in checks:
+        png = check.files.get(".png")
+        if png is None:
+            continue
+        name = f"{check.name}.png"
+        urls = {}
+        if (committed / name).is_file():
+            shutil.copy2(committed / name, out / "committed" / name)
+            urls["baseline"] = f"committed/{name}"
+        if png.status != figure_diff.IDENTICAL and (new / name).is_file():
+            shutil.copy2(new / name, out / "new" / name)
+            urls["new"] = f"new/{name}"
+            if getattr(png, "diff_image", None) is not None:
+                figure_diff.write_png(png.diff_image, out / "diff" / name)
+                urls["diff"] = f"diff/{name}"
+        images[check.name] = urls
+    index = out / "index.html"
+    index.write_text(figure_diff.render_html(checks, images), encoding="utf-8")
+    return index
+
+
+def update(checks, committed: Path, new: Path) -> None:
+    """Accept the new figures: copy every file of a figure that failed over the committed one,
+    and delete committed files the pipeline no longer builds."""
+    for check in checks:
+        if check.passed:
+            continue
+        for suffix, diff in check.files.items():
+            target, source = committed / f"{check.name}{suffix}", new / f"{check.name}{suffix}"
+            if source.is_file():
+                if not target.is_file() or target.read_bytes() != source.read_bytes():
+                    shutil.copy2(source, target)
+                    print(f"updated figures/{target.name}")
+            elif target.is_file():
+                target.unlink()
+                print(f"removed figures/{target.name} (no longer built)")
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--update", action="store_true",
+                        help="copy the new figures over the committed ones (reuses an up-to-date scratch build)")
+    parser.add_argument("--cores", default="all", help="Snakemake's --cores (default: all)")
+    parser.add_argument("--out", type=Path, default=ROOT / "figure-check", help="report directory")
+    parser.add_argument("--tolerances", type=Path, default=ROOT / "config" / "figure_check.yaml")
+    args = parser.parse_args(argv)
+    out = args.out.resolve()
+    try:
+        tolerances = figure_diff.tolerances_from(
+            yaml.safe_load(args.tolerances.read_text()) if args.tolerances.is_file() else {})
+    except (ValueError, TypeError, AttributeError, yaml.YAMLError) as error:
+        print(f"figure check: {args.tolerances}: {error}", file=sys.stderr)
+        return 2
+    scratch = out / "build"
+    succeeded = build(ROOT, scratch, args.cores, reuse=args.update)
+    committed, new = ROOT / "figures", scratch / "figures"
+    checks = figure_diff.compare_figures(committed, new, tolerances)
+    index = write_report(checks, committed, new, out)
+    print(figure_diff.render_table(checks))
+    print(f"report: {os.path.relpath(index)}")
+    if args.update:
+        update(checks, committed, new)
+        return 0 if succeeded else 1
+    return 0 if succeeded and all(c.passed for c in checks) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
