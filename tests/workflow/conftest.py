@@ -2,11 +2,15 @@
 session in a temporary copy of the workflow; tests that only dry-run against it share it,
 tests that change files make their own copy."""
 
+import sys
 from pathlib import Path
 
 import pytest
 
-from workflow_helpers import copy_workflow, snakemake
+from workflow_helpers import ROOT, copy_workflow, snakemake
+
+# The figure check's comparison (workflow/scripts/common/figure_diff.py) is the tests' too.
+sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
 
 @pytest.fixture(scope="session")

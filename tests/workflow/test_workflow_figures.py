@@ -11,6 +11,9 @@ from numpy.testing import assert_allclose
 
 from brazilnut import Scene, height, rise_velocity, settling_velocity, temperature_profiles, temperature_ratio
 from workflow_helpers import PAPER, ROOT, copy_workflow, snakemake
+from common import figure_diff  # the comparison of `make check-figures` (tests/workflow/conftest.py)
+
+ACCEPT = ": `make check-figures` reports every figure, `make update-figures` accepts the new ones"
 
 SCENE_KEYS = ["D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g"]
 
@@ -100,17 +103,14 @@ def test_two_builds_are_byte_identical(built, tmp_path):
 
 @pytest.mark.parametrize("figure", PAPER)
 def test_committed_figure_csv_equals_a_fresh_build(built, figure):
-    committed = ROOT / "figures" / f"{figure}.csv"
-    assert committed.exists(), f"figures/{figure}.csv is not committed: run `make` and commit figures/"
-    assert committed.read_text() == (built / "figures" / f"{figure}.csv").read_text(), (
-        f"figures/{figure}.csv differs from a fresh build: run `make` and commit figures/")
+    diff = figure_diff.compare_csv(ROOT / "figures" / f"{figure}.csv", built / "figures" / f"{figure}.csv")
+    assert diff.status == figure_diff.IDENTICAL, f"figures/{figure}.csv: {diff.status} ({diff.detail}){ACCEPT}"
 
 
 @pytest.mark.parametrize("ext", ["png", "pdf"])
 @pytest.mark.parametrize("figure", PAPER)
 def test_committed_figure_image_equals_a_fresh_build(built, figure, ext):
     # the images are deterministic (fixed style, stripped metadata), so a stale one shows here
-    committed = ROOT / "figures" / f"{figure}.{ext}"
-    assert committed.exists(), f"figures/{figure}.{ext} is not committed: run `make` and commit figures/"
-    assert committed.read_bytes() == (built / "figures" / f"{figure}.{ext}").read_bytes(), (
-        f"figures/{figure}.{ext} differs from a fresh build: run `make` and commit figures/")
+    compare = figure_diff.compare_png if ext == "png" else figure_diff.compare_pdf
+    diff = compare(ROOT / "figures" / f"{figure}.{ext}", built / "figures" / f"{figure}.{ext}")
+    assert diff.status == figure_diff.IDENTICAL, f"figures/{figure}.{ext}: {diff.status} ({diff.detail}){ACCEPT}"

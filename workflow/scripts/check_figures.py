@@ -5,8 +5,9 @@ The scratch copy is figure-check/build/: the files git knows of (tracked, with t
 working-tree changes, and untracked ones not ignored), figures/ left out, built there by
 Snakemake with this interpreter. The committed figures/ is only read, never written, unless
 --update is given. The report goes to figure-check/index.html (with the committed, new and
-difference images beside it) and, as a table, to the terminal. Exit status: 0 when every
-figure is identical or within its tolerance (config/figure_check.yaml), 1 otherwise.
+difference images beside it, and Snakemake's output in snakemake.log) and, as a table, to
+the terminal. Exit status: 0 when every figure is identical or within its tolerance
+(config/figure_check.yaml), 1 otherwise.
 The comparison itself is common/figure_diff.py, which the tests use too.
 """
 
@@ -49,32 +50,33 @@ def fingerprint(root: Path, names: list[str]) -> str:
     return digest.hexdigest()
 
 
-def build(root: Path, scratch: Path, cores: str, reuse: bool) -> bool:
-    """Every figure of `all` built in scratch from a copy of root; True when Snakemake succeeded.
-    With reuse, a previous scratch build of the same files is kept."""
+def build(root: Path, scratch: Path, log_path: Path, cores: str, reuse: bool) -> bool:
+    """Every figure of `all` built in scratch from a copy of root, Snakemake's output in
+    log_path; True when Snakemake succeeded. With reuse, a previous build of the same files is kept."""
     names = tree_files(root)
     stamp = scratch / ".fingerprint"
     print_ = fingerprint(root, names)
     if reuse and stamp.is_file() and stamp.read_text() == print_ and (scratch / "figures").is_dir():
-        print(f"figure check: reusing the build in {scratch.relative_to(root)} (same files)", flush=True)
+        print(f"figure check: reusing the build in {os.path.relpath(scratch)}/ (same files)", flush=True)
         return (scratch / ".succeeded").is_file()
     if scratch.exists():
         shutil.rmtree(scratch)
     for name in names:
         (scratch / name).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(root / name, scratch / name)
-    print(f"figure check: building every figure of `all` in {scratch.relative_to(root)}/ "
-          f"(log: {scratch.relative_to(root)}/snakemake.log)", flush=True)
+    print(f"figure check: building every figure of `all` in {os.path.relpath(scratch)}/ "
+          f"(log: {os.path.relpath(log_path)})", flush=True)
     env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}")
     env.pop("SNAKEMAKE_PROFILE", None)
-    with open(scratch / "snakemake.log", "w") as log:
+    log_path.parent.mkdir(parents=True, exist_ok=True)
+    with open(log_path, "w") as log:
         done = subprocess.run([sys.executable, "-m", "snakemake", "--cores", cores, "--keep-going", "all"],
                               cwd=scratch, env=env, stdout=log, stderr=subprocess.STDOUT)
     stamp.write_text(print_)
     if done.returncode == 0:
         (scratch / ".succeeded").touch()
     else:
-        tail = (scratch / "snakemake.log").read_text(errors="replace").splitlines()[-25:]
+        tail = log_path.read_text(errors="replace").splitlines()[-25:]
         print("figure check: Snakemake failed; figures it did not build are reported as not built.\n    "
               + "\n    ".join(tail), file=sys.stderr)
     return done.returncode == 0
@@ -140,7 +142,7 @@ def main(argv=None) -> int:
         print(f"figure check: {args.tolerances}: {error}", file=sys.stderr)
         return 2
     scratch = out / "build"
-    succeeded = build(ROOT, scratch, args.cores, reuse=args.update)
+    succeeded = build(ROOT, scratch, out / "snakemake.log", args.cores, reuse=args.update)
     committed, new = ROOT / "figures", scratch / "figures"
     checks = figure_diff.compare_figures(committed, new, tolerances)
     index = write_report(checks, committed, new, out)

@@ -93,6 +93,7 @@ class FileDiff:
 
     status: str
     detail: str = ""
+    excerpt: str = ""  # for a text file: the first changed lines, as a unified diff
 
 
 @dataclasses.dataclass
@@ -200,7 +201,7 @@ def compare_csv(baseline: Path, new: Path, tolerance: Tolerance = Tolerance()) -
     status = WITHIN_TOLERANCE if all(c.within for c in columns) else NUMBERS_CHANGED
     worst = max(columns, key=lambda c: math.inf if c.max_rel is None else c.max_rel)
     words = f"{len(columns)} column(s) changed, worst {worst.name}: {describe_column(worst)}"
-    return CsvDiff(status, "; ".join(filter(None, [words, note])), columns)
+    return CsvDiff(status, "; ".join(filter(None, [words, note])), columns=columns)
 
 
 def describe_column(column: ColumnDiff) -> str:
@@ -251,7 +252,10 @@ def compare_png(baseline: Path, new: Path) -> PngDiff:
     delta = np.abs(old.astype(np.int16) - fresh.astype(np.int16))
     changed = delta.max(axis=2) > 0
     count = int(changed.sum())
-    result = PngDiff(CHANGED if count else IDENTICAL, detail, count, changed.size, int(delta.max()))
+    if not count and Path(baseline).read_bytes() != Path(new).read_bytes():
+        detail = "the same pixels, different bytes"
+    result = PngDiff(CHANGED if count else IDENTICAL, detail, changed_pixels=count, total_pixels=changed.size,
+                     max_channel_diff=int(delta.max()))
     if count:
         result.diff_image = difference_image(old, changed)
         result.detail = detail or f"{count} of {changed.size} pixels changed, max channel diff {result.max_channel_diff}"
@@ -267,14 +271,16 @@ def compare_bytes(baseline: Path, new: Path) -> FileDiff:
     if old == fresh:
         return FileDiff(IDENTICAL)
     if Path(new).suffix in (".md", ".txt", ".csv", ".tex", ".html"):
-        lines = difflib.unified_diff(old.decode(errors="replace").splitlines(),
-                                     fresh.decode(errors="replace").splitlines(), lineterm="", n=0)
-        changed = sum(1 for line in lines if line[:1] in "+-" and line[:3] not in ("+++", "---"))
-        return FileDiff(CHANGED, f"{changed} line(s) added or removed")
+        lines = list(difflib.unified_diff(old.decode(errors="replace").splitlines(),
+                                          fresh.decode(errors="replace").splitlines(),
+                                          "committed", "new", lineterm="", n=0))
+        changed = sum(1 for line in lines[2:] if line[:1] in "+-")
+        return FileDiff(CHANGED, f"{changed} line(s) added or removed", "\n".join(lines[:EXCERPT_LINES]))
     return FileDiff(CHANGED, f"{len(old)} bytes -> {len(fresh)}")
 
 
 compare_pdf = compare_bytes
+EXCERPT_LINES = 40  # of a text file's unified diff, in the report
 
 
 @dataclasses.dataclass
@@ -420,9 +426,12 @@ table.figures > tbody > tr > td, table.figures > thead > tr > th {
 table.numbers { border-collapse: collapse; font-size: .85em; margin-top: .3em; }
 table.numbers td, table.numbers th { border: 1px solid #ddd; padding: .1em .4em; text-align: right; }
 .images { display: flex; gap: .5em; }
-.images figure { margin: 0; } .images figcaption { font-size: .8em; color: #555; }
-.images img { width: 300px; border: 1px solid #ccc; }
-.thumb img { width: 150px; }
+.images figure { margin: 0; flex: 1 1 0; min-width: 0; max-width: 420px; }
+.images figcaption { font-size: .8em; color: #555; }
+.images img { width: 100%; border: 1px solid #ccc; }
+.thumb figure { flex: 0 0 140px; }
+td.numbers { width: 30%; } td.images-cell { width: 55%; }
+pre { font-size: .75em; white-space: pre-wrap; max-width: 60em; }
 small { color: #555; }
 """
 
@@ -434,6 +443,8 @@ def _numbers_html(check: FigureCheck) -> str:
         if diff.detail:
             text += f" <small>({html.escape(diff.detail)})</small>"
         parts.append(f"<div>{text}</div>")
+        if diff.excerpt:
+            parts.append(f"<details><summary>changed lines</summary><pre>{html.escape(diff.excerpt)}</pre></details>")
         if isinstance(diff, CsvDiff) and diff.columns:
             rows = "".join(
                 f"<tr><td style='text-align:left'>{html.escape(c.name)}</td>"
@@ -471,7 +482,8 @@ def render_html(checks: list[FigureCheck], images: dict[str, dict[str, str]] | N
     rows = "".join(
         f"<tr id='{html.escape(c.name)}'><td><b>{html.escape(c.name)}</b></td>"
         f"<td><span class='status {'pass' if c.passed else 'fail'}'>{html.escape(c.status)}</span></td>"
-        f"<td>{_numbers_html(c)}</td><td>{_images_html(images.get(c.name, {}))}</td></tr>"
+        f"<td class='numbers'>{_numbers_html(c)}</td>"
+        f"<td class='images-cell'>{_images_html(images.get(c.name, {}))}</td></tr>"
         for c in checks)
     buffer = io.StringIO()
     buffer.write(f"<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
