@@ -208,6 +208,8 @@ def test_failing_figures_come_first_and_the_html_report_has_one_row_each(pair):
     page = fd.render_html(checks, {"z_moved": {"baseline": "committed/z_moved.png", "new": "new/z_moved.png",
                                                "diff": "diff/z_moved.png"}})
     assert page.count("<tr id=") == 3 and "diff/z_moved.png" in page and "1 of 3 figures changed" in page
+    assert "committed = new" not in page
+    assert "committed = new" in fd.render_html(checks, {"a_same": {"same": "committed/a_same.png"}})
 
 
 def test_tolerances_from_the_config_name_a_bad_key_or_value():

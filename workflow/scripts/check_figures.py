@@ -96,7 +96,7 @@ def write_report(checks, committed: Path, new: Path, out: Path) -> Path:
         urls = {}
         if (committed / name).is_file():
             shutil.copy2(committed / name, out / "committed" / name)
-            urls["baseline"] = f"committed/{name}"
+            urls["same" if png.status == figure_diff.IDENTICAL else "baseline"] = f"committed/{name}"
         if png.status != figure_diff.IDENTICAL and (new / name).is_file():
             shutil.copy2(new / name, out / "new" / name)
             urls["new"] = f"new/{name}"

@@ -460,8 +460,8 @@ def _numbers_html(check: FigureCheck) -> str:
 def _images_html(images: dict[str, str]) -> str:
     if not images:
         return ""
-    if set(images) == {"baseline"}:
-        return (f"<div class='images thumb'><figure><img src='{html.escape(images['baseline'])}' alt=''>"
+    if set(images) == {"same"}:
+        return (f"<div class='images thumb'><figure><img src='{html.escape(images['same'])}' alt=''>"
                 "<figcaption>committed = new</figcaption></figure></div>")
     captions = {"baseline": "committed", "new": "new", "diff": "difference (changed pixels red)"}
     return "<div class='images'>" + "".join(
@@ -473,7 +473,8 @@ def _images_html(images: dict[str, str]) -> str:
 def render_html(checks: list[FigureCheck], images: dict[str, dict[str, str]] | None = None,
                 title: str = "Figure check") -> str:
     """The report page: a verdict, then one row per figure with its status, its numbers and
-    its images; images maps a figure to {"baseline"|"new"|"diff": relative URL}."""
+    its images; images maps a figure to {"baseline"|"new"|"diff": relative URL}, or to
+    {"same": URL} when the committed and new PNG are identical."""
     images = images or {}
     failed = [c for c in checks if not c.passed]
     verdict = (f"{len(failed)} of {len(checks)} figures changed beyond their tolerance: "
