@@ -20,8 +20,13 @@ sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 from common import lammps  # noqa: E402
 from common.dem_data import BED_KEYS, is_scan, sweep  # noqa: E402
 
-RUNS = pd.read_csv(DATA / "runs.csv")
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["dem"]
+
+
+@pytest.fixture(scope="module")
+def runs():
+    """data/dem/runs.csv (a missing file fails these tests, not the collection of all tests)."""
+    return pd.read_csv(DATA / "runs.csv")
 
 
 def bed_of(row) -> Bed:
@@ -31,53 +36,53 @@ def bed_of(row) -> Bed:
     return Bed(**keys)
 
 
-def test_the_committed_runs_are_the_sweep_the_config_asks_for():
-    assert sorted(RUNS["run"]) == sorted(sweep(CONFIG))
+def test_the_committed_runs_are_the_sweep_the_config_asks_for(runs):
+    assert sorted(runs["run"]) == sorted(sweep(CONFIG))
     for run, (geometry, keys) in sweep(CONFIG).items():
-        row = RUNS.set_index("run").loc[run]
+        row = runs.set_index("run").loc[run]
         assert row["geometry"] == geometry
         for k, v in keys.items():
             assert row[k] == v, (run, k)
 
 
-def test_enough_seeds_and_size_ratios_for_error_bars():
-    main = RUNS[RUNS["geometry"] == "2d"]
+def test_enough_seeds_and_size_ratios_for_error_bars(runs):
+    main = runs[runs["geometry"] == "2d"]
     assert 1.0 in set(main["phi"]) and main["phi"].nunique() >= 5
     assert (main.groupby("phi")["seed"].nunique() >= 5).all()
-    three = RUNS[RUNS["geometry"] == "3d"]
+    three = runs[runs["geometry"] == "3d"]
     assert three["phi"].nunique() >= 3 and (three.groupby("phi")["seed"].nunique() >= 3).all()
-    assert (RUNS[RUNS["geometry"] == "2d_walls"]["phi"] == 4.0).any()
+    assert (runs[runs["geometry"] == "2d_walls"]["phi"] == 4.0).any()
 
 
 @pytest.mark.parametrize("column", ["rise_velocity_err", "T_far_err", "nu_far_err", "T_shell_err", "nu_shell_err",
                                     "T_intruder_err"])
-def test_every_measurement_carries_a_positive_error(column):
-    main = RUNS[~RUNS["geometry"].map(is_scan)]
+def test_every_measurement_carries_a_positive_error(runs, column):
+    main = runs[~runs["geometry"].map(is_scan)]
     values = main[column].to_numpy(float)
     assert np.all(np.isfinite(values) & (values > 0)), main.loc[~(values > 0), "run"].tolist()
 
 
-def test_every_run_row_is_its_input_script_regenerated_from_the_row():
-    for _, row in RUNS.iterrows():
+def test_every_run_row_is_its_input_script_regenerated_from_the_row(runs):
+    for _, row in runs.iterrows():
         committed = (ROOT / row["input"]).read_text()
         assert lammps_input.render(bed_of(row), row["run"]) == committed, row["run"]
         assert row["dt_s"] == pytest.approx(bed_of(row).dt, rel=1e-9)
 
 
-def test_every_run_has_its_trajectory_start_and_profile():
+def test_every_run_has_its_trajectory_start_and_profile(runs):
     profiles = pd.read_csv(DATA / "profiles.csv")
-    assert set(profiles["run"]) == set(RUNS["run"])
-    for run in RUNS["run"]:
+    assert set(profiles["run"]) == set(runs["run"])
+    for run in runs["run"]:
         traj = pd.read_csv(DATA / "trajectories" / f"{run}.csv")
         assert len(traj) >= 5 and traj["z_mean"].notna().all()
         assert (DATA / "trajectories" / f"{run}.start.csv").exists()
 
 
-def test_a_committed_input_reruns_its_first_steps(tmp_path):
+def test_a_committed_input_reruns_its_first_steps(runs, tmp_path):
     """The first START_STEPS of the first 2D run, rerun now, against the committed start.
 
     A short horizon only: chaos and libm differences make long horizons diverge."""
-    row = RUNS[RUNS["geometry"] == "2d"].iloc[0]
+    row = runs[runs["geometry"] == "2d"].iloc[0]
     run = row["run"]
     text = (ROOT / row["input"]).read_text()
     first_run = f"run             {lammps_input.START_STEPS}\n"

@@ -175,8 +175,15 @@ def local_fields(frames: Frames, r_I: float, r0: float):
     The slab is |h - h_I| < r0 over the whole width; its grains' mean velocity is the local
     mean flow, subtracted before any fluctuation energy is taken (from the intruder's too).
     "far": grains in the slab farther than r0 from the intruder's centre; "shell": grains with
-    r_I < r < r0. nu_far counts centres (unbiased away from the intruder); nu_shell is the
-    exact overlap of the grains with the annulus (see the module's docstring).
+    r_I < r < r0. nu_far counts centres (unbiased away from the intruder) and is NaN in a
+    frame whose slab reaches below the floor's rest height 0 (its area would count space no
+    grain can fill); nu_shell is the exact overlap of the grains with the annulus (see the
+    module's docstring).
+
+    T_intruder is m_I |v_I - <v>|^2 / D with <v> the slab's sample mean, so it includes the
+    sample mean's own variance, about T m_I / (n m_F) for n grains in the slab if the
+    intruder's velocity is independent of it: a bias of order T_far at phi = 4 (m_I = 64 m_F,
+    n ~ 150), small against the measured T_intruder / T_far (README, "The DEM stage").
     """
     D, g = frames.D, frames.grains
     mass, rad = frames.mass[g], frames.radius[g]
@@ -202,7 +209,8 @@ def local_fields(frames: Frames, r_I: float, r0: float):
         out["T_intruder"][f] = frames.mass[frames.intruder] * float(dv @ dv) / D
         # far region: the slab (height 2 r0, full width) less the part of the r0-ball inside it
         slab_measure = 2 * r0 * W ** (D - 1) - ball_measure(r0, D)
-        out["nu_far"][f] = sections[slab & (r > r0)].sum() / slab_measure
+        if centre[-1] - r0 >= 0.0:
+            out["nu_far"][f] = sections[slab & (r > r0)].sum() / slab_measure
         near = r < r0 + rad
         inside = overlap_with_ball(rad[near], r0, r[near], D) - overlap_with_ball(rad[near], r_I, r[near], D)
         out["nu_shell"][f] = inside.sum() / shell_measure

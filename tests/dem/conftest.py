@@ -1,0 +1,13 @@
+"""DEM stage tests: the workflow's scripts directory on sys.path, so that the tests drive
+LAMMPS through the stage's own runner (``from common import lammps``).
+
+Nothing here skips: a missing ``lmp`` makes the tests that need it fail (common.lammps
+raises FileNotFoundError), it does not hide them.
+"""
+
+import sys
+from pathlib import Path
+
+SCRIPTS = Path(__file__).resolve().parents[2] / "workflow" / "scripts"
+if str(SCRIPTS) not in sys.path:
+    sys.path.insert(0, str(SCRIPTS))
