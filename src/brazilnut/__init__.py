@@ -8,13 +8,18 @@ True
 """
 
 from .errors import ConvergenceError
-from .expansion import expansion_C
+from .expansion import EXPANSION_FORMS, expansion_C
+from .methods import METHODS, temperature_difference, temperature_profiles, temperature_ratio
 from .motion import height, rise_velocity, settling_velocity
-from .scene import Scene
-from .temperature import temperature_difference, temperature_profiles, temperature_ratio
+from .scene import SCENE_KEYS, Scene
+from .temperature import FIELDS
 
 __all__ = [
     "Scene",
+    "SCENE_KEYS",
+    "FIELDS",
+    "EXPANSION_FORMS",
+    "METHODS",
     "temperature_ratio",
     "temperature_difference",
     "temperature_profiles",

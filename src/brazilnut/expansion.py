@@ -4,16 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._checks import check_choice, scalar
 from .fluid import eos_factor, eos_factor_derivative
 from .scene import CLOSE_PACKING
 
 EXPANSION_FORMS = ("printed", "corrected")
-
-
-def check_choice(name: str, value, allowed) -> None:
-    """Raise ValueError naming the keyword, its value and the allowed choices."""
-    if not isinstance(value, str) or value not in allowed:
-        raise ValueError(f"{name} = {value!r} is not one of the allowed values {', '.join(map(repr, allowed))}")
 
 
 def expansion_C(D: int, nu, form: str = "printed"):
@@ -46,4 +41,4 @@ def expansion_C(D: int, nu, form: str = "printed"):
         C = (nu**2 + 8.0) ** 2 / ((nu**3 - 3.0 * nu**2 - 8.0 * nu - 8.0) * (nu - 1.0))
     else:
         C = (nu**3 - nu**2 - nu - 1.0) * (nu - 1.0) / (nu**4 - 4.0 * nu**3 + 4.0 * nu**2 + 4.0 * nu + 1.0)
-    return C[()] if C.ndim == 0 else C
+    return scalar(C)

@@ -20,15 +20,11 @@ import math
 import numpy as np
 
 from . import _special as sp
-from .expansion import check_choice, expansion_C, EXPANSION_FORMS
+from ._checks import check_choice, scalar
+from .expansion import EXPANSION_FORMS, expansion_C
 from .fluid import mu0
 from .scene import Scene, omega_D
 from .temperature import FIELDS, temperature_difference
-
-
-def _scalar(x):
-    x = np.asarray(x)
-    return x[()] if x.ndim == 0 else x
 
 
 def alpha(scene: Scene, expansion: str = "printed"):
@@ -43,7 +39,7 @@ def density_contrast(scene: Scene, field: str = "linearised", expansion: str = "
     density (physically impossible), which the printed C(nu) produces at the paper's scenes.
     """
     check_choice("field", field, FIELDS)
-    return _scalar(alpha(scene, expansion) * temperature_difference(scene, field))
+    return scalar(alpha(scene, expansion) * temperature_difference(scene, field))
 
 
 def time_scale(scene: Scene):
@@ -68,7 +64,7 @@ def settling_velocity(scene: Scene, field: str = "linearised", expansion: str = 
     """
     check_choice("field", field, FIELDS)
     check_choice("expansion", expansion, EXPANSION_FORMS)
-    return _scalar(alpha(scene, expansion) * temperature_difference(scene, field) * scene.g
+    return scalar(alpha(scene, expansion) * temperature_difference(scene, field) * scene.g
                    * relaxation_time(scene))
 
 
@@ -86,7 +82,7 @@ def rise_velocity(scene: Scene, t, field: str = "linearised", expansion: str = "
     """u(t) = u_s (1 - exp(-t / tau_r)) [cm/s], Eq. (u); t [s] broadcasts against the scene."""
     t = check_time(t)
     u_s = settling_velocity(scene, field, expansion)
-    return _scalar(u_s * -np.expm1(-t / relaxation_time(scene)))
+    return scalar(u_s * -np.expm1(-t / relaxation_time(scene)))
 
 
 def height(scene: Scene, t, field: str = "linearised", expansion: str = "printed"):
@@ -98,4 +94,4 @@ def height(scene: Scene, t, field: str = "linearised", expansion: str = "printed
     t = check_time(t)
     u_s = settling_velocity(scene, field, expansion)
     tau_r = relaxation_time(scene)
-    return _scalar(u_s * tau_r * sp.x_plus_expm1_neg(t / tau_r))
+    return scalar(u_s * tau_r * sp.x_plus_expm1_neg(t / tau_r))

@@ -34,8 +34,9 @@ from __future__ import annotations
 import numpy as np
 from scipy import special
 
+from ._checks import check_choice, scalar
+from .motion import alpha, relaxation_time
 from .temperature import FIELD_POWER, FIELDS, decay_rates
-from .expansion import check_choice
 
 
 def _bessel(D: int):
@@ -74,11 +75,6 @@ def _constants(scene, field):
     return lam_I, lam_F, A_minus, A_plus, B_plus, A_2
 
 
-def _out(x):
-    x = np.asarray(x)
-    return x[()] if x.ndim == 0 else x
-
-
 def centre_temperatures(scene, field: str = "linearised"):
     """(T1(0), T2(0)) [erg] from Eqs. (A-) and (Temp22D) (I0(0) = 1), as printed."""
     p = FIELD_POWER.get(field)
@@ -86,7 +82,7 @@ def centre_temperatures(scene, field: str = "linearised"):
         _, _, A_minus, _, _, A_2 = _constants(scene, field)
         T1 = scene.T0 * A_minus**p
         T2 = scene.T0 * A_2**p
-    return _out(T1), _out(T2)
+    return scalar(T1), scalar(T2)
 
 
 def profiles(scene, r, field: str = "linearised"):
@@ -109,7 +105,7 @@ def profiles(scene, r, field: str = "linearised"):
         f2 = A_2 * i0_F
         T1 = T0 * f1**p
         T2 = T0 * f2**p
-    return _out(T1), _out(T2)
+    return scalar(T1), scalar(T2)
 
 
 def height(scene, t, field: str = "linearised", expansion: str = "printed"):
@@ -119,11 +115,9 @@ def height(scene, t, field: str = "linearised", expansion: str = "printed"):
     Delta T from this module's plain difference; the bracket cancels for t << tau_r
     (relative error ~ eps tau_r^2 / t^2). Compare brazilnut.height.
     """
-    from .motion import alpha, relaxation_time
-
     t = np.asarray(t, dtype=float)
     T1, T2 = centre_temperatures(scene, field)
     tau_r = relaxation_time(scene)
     with np.errstate(all="ignore"):
         u_s = alpha(scene, expansion) * (T1 - T2) * scene.g * tau_r
-        return _out(u_s * (t - tau_r * (1.0 - np.exp(-t / tau_r))))
+        return scalar(u_s * (t - tau_r * (1.0 - np.exp(-t / tau_r))))

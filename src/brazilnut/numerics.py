@@ -57,9 +57,11 @@ import numpy as np
 from scipy import integrate, optimize, sparse
 from scipy.sparse import linalg as splinalg
 
+from ._checks import check_choice, scalar
 from .errors import ConvergenceError
-from .expansion import check_choice
-from .temperature import FIELD_POWER, FIELDS, decay_rates
+from .motion import alpha, check_time, relaxation_time
+from .scene import SCENE_KEYS
+from .temperature import FIELD_POWER, FIELDS, decay_rates, temperature_difference
 
 METHODS = ("bvp", "shooting", "finite-difference")
 OPTIONS = {
@@ -68,7 +70,7 @@ OPTIONS = {
     "finite-difference": {"n": 2000, "maxiter": 30, "tol": 1e-12},
 }
 INTEGRATORS = ("RK45", "DOP853", "LSODA", "Radau", "BDF", "RK23")
-_SCENE_FIELDS = ("e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g")
+_SCENE_FIELDS = tuple(key for key in SCENE_KEYS if key != "D")  # the array fields
 _TINY = 1e-300  # keeps y^{1/2} defined while an iterate strays below zero
 
 
@@ -119,11 +121,6 @@ class _Problem:
 # --------------------------------------------------------------------------
 # Helpers: broadcasting, options, messages
 # --------------------------------------------------------------------------
-def _out(x):
-    x = np.asarray(x)
-    return x[()] if x.ndim == 0 else x
-
-
 def _options(method, options):
     check_choice("method", method, METHODS)
     allowed = OPTIONS[method]
@@ -203,7 +200,7 @@ def _solve_each(scene, field, method, options, evaluate, *extra):
                              params, opts, cache)
         T1[idx], T2[idx] = evaluate(sol, *(float(a[idx]) for a in extra))
     T0 = scene_values["T0"]
-    return _out(T0 * T1), _out(T0 * T2)
+    return scalar(T0 * T1), scalar(T0 * T2)
 
 
 def centre_temperatures(scene, field="linearised", method="bvp", **options):
@@ -533,9 +530,6 @@ def height_ivp(scene, t, field="linearised", expansion="printed", integrator="RK
     smallest requested zeta, so short times keep their relative accuracy.
     Compare with brazilnut.height (the closed form (z)).
     """
-    from .motion import alpha, relaxation_time, check_time
-    from .temperature import temperature_difference
-
     check_choice("integrator", integrator, INTEGRATORS)
     if not (0 < rtol < 1):
         raise ValueError(f"rtol = {rtol!r} is outside the allowed range 0 < rtol < 1")
@@ -558,4 +552,4 @@ def height_ivp(scene, t, field="linearised", expansion="printed", integrator="RK
                 f"({sol.message}). Try a looser rtol or another integrator, or brazilnut.height (closed form).")
         zeta[flat > 0] = np.interp(flat[flat > 0], grid, sol.y[1])  # exact: flat values are grid nodes
     z = u_s * tau_r * zeta.reshape(s.shape)
-    return _out(z)
+    return scalar(z)

@@ -177,3 +177,7 @@ class Scene:
     def shape(self) -> tuple:
         """Broadcast shape of the scene's array fields (() for a single scene)."""
         return np.broadcast_shapes(*(np.shape(getattr(self, f.name)) for f in fields(self) if f.name != "D"))
+
+
+#: The scene's keys in their order, the vocabulary of configs and figure CSVs.
+SCENE_KEYS = tuple(f.name for f in fields(Scene))

@@ -27,21 +27,15 @@ from __future__ import annotations
 import numpy as np
 
 from . import _special as sp
-from .expansion import check_choice
+from ._checks import check_choice, scalar
 from .fluid import kappa0, xi_F, xi_I
 from .scene import Scene
 
 FIELDS = ("linearised", "exact")
-METHODS = ("closed-form", "closed-form-naive", "bvp", "shooting", "finite-difference")
 
 #: T = f**FIELD_POWER[field] for the field variable f (w = T^{1/2} or U = T^{3/2}).
 FIELD_POWER = {"linearised": 2.0, "exact": 2.0 / 3.0}
 _LAMBDA2_FACTOR = {"linearised": 1.0, "exact": 3.0}
-
-
-def _scalar(x):
-    x = np.asarray(x)
-    return x[()] if x.ndim == 0 else x
 
 
 def _times_exp(T0, log_ratio):
@@ -84,40 +78,20 @@ def _log_centre_ratio(scene: Scene, field: str):
     return log_R, log_Ic, elastic
 
 
-def _check_method(method, options):
-    check_choice("method", method, METHODS)
-    if method in ("closed-form", "closed-form-naive") and options:
-        raise ValueError(f"method={method!r} takes no options, got {sorted(options)}; "
-                         "tol, rtol and n belong to 'bvp', 'shooting' and 'finite-difference'")
-
-
-def _other_method_centre(scene, field, method, options):
-    if method == "closed-form-naive":
-        from . import naive
-        return naive.centre_temperatures(scene, field)
-    from . import numerics
-    return numerics.centre_temperatures(scene, field, method, **options)
-
-
-def temperature_ratio(scene: Scene, field: str = "linearised", method: str = "closed-form", **options):
+def temperature_ratio(scene: Scene, field: str = "linearised"):
     """tau = T1(0) / T2(0), the temperature ratio of Sec. III.C (Fig. 2).
 
     Depends on D, e, nu, phi, N and r0_ratio only. tau > 1 when lambda_I < lambda_F,
-    tau = 1 exactly for e = 1. ``method`` other than "closed-form" is for
-    comparison only (see brazilnut.naive and brazilnut.numerics).
+    tau = 1 exactly for e = 1.
     """
     check_choice("field", field, FIELDS)
-    _check_method(method, options)
-    if method != "closed-form":
-        T1, T2 = _other_method_centre(scene, field, method, options)
-        return _scalar(np.asarray(T1) / np.asarray(T2))
     log_R, _, elastic = _log_centre_ratio(scene, field)
     with np.errstate(over="ignore"):
         tau = np.exp(FIELD_POWER[field] * log_R)
-    return _scalar(np.where(elastic, 1.0, tau))
+    return scalar(np.where(elastic, 1.0, tau))
 
 
-def temperature_difference(scene: Scene, field: str = "linearised", method: str = "closed-form", **options):
+def temperature_difference(scene: Scene, field: str = "linearised"):
     """Delta T_g = T1(0) - T2(0) [erg], Eqs. (deltaT1) and (deltaT2).
 
     Computed as T2(0) expm1(p log R) in logarithms, so that nearly elastic grains
@@ -125,20 +99,17 @@ def temperature_difference(scene: Scene, field: str = "linearised", method: str 
     0 instead of NaN. Zero for e = 1.
     """
     check_choice("field", field, FIELDS)
-    _check_method(method, options)
-    if method != "closed-form":
-        T1, T2 = _other_method_centre(scene, field, method, options)
-        return _scalar(np.asarray(T1) - np.asarray(T2))
     p = FIELD_POWER[field]
     log_R, log_Ic, elastic = _log_centre_ratio(scene, field)
     y = p * log_R
     with np.errstate(all="ignore"):
         dT = np.sign(y) * _times_exp(scene.T0, sp.log_abs_expm1(y) - p * log_Ic)
         dT = np.where(y == 0, 0.0, dT)
-    return _scalar(np.where(elastic, 0.0, dT))
+    return scalar(np.where(elastic, 0.0, dT))
 
 
-def _check_radius(scene: Scene, r):
+def check_radius(scene: Scene, r):
+    """r as a float array broadcast against r0; ValueError unless 0 <= r <= r0 everywhere."""
     r = np.asarray(r, dtype=float)
     r, r0 = np.broadcast_arrays(r, scene.r0)
     bad = ~(np.isfinite(r) & (r >= 0) & (r <= r0))
@@ -148,21 +119,14 @@ def _check_radius(scene: Scene, r):
     return r
 
 
-def temperature_profiles(scene: Scene, r, field: str = "linearised", method: str = "closed-form", **options):
+def temperature_profiles(scene: Scene, r, field: str = "linearised"):
     """(T1(r), T2(r)) [erg] for 0 <= r <= r0: Eqs. (Temp12D), (Temp22D), (Temp13D), (Temp23D).
 
     T1 is the temperature with the intruder (Fig. 1a), T2 without (Fig. 1b).
     ``r`` broadcasts against the scene's arrays.
     """
     check_choice("field", field, FIELDS)
-    _check_method(method, options)
-    r = _check_radius(scene, r)
-    if method != "closed-form":
-        if method == "closed-form-naive":
-            from . import naive
-            return naive.profiles(scene, r, field)
-        from . import numerics
-        return numerics.profiles(scene, r, field, method, **options)
+    r = check_radius(scene, r)
     D, p = scene.D, FIELD_POWER[field]
     lam_I, lam_F = decay_rates(scene, field)
     a, b, c, r, lam_I, lam_F, r_I = np.broadcast_arrays(lam_I * scene.r_I, lam_F * scene.r_I, lam_F * scene.r0,
@@ -180,4 +144,4 @@ def temperature_profiles(scene: Scene, r, field: str = "linearised", method: str
         elastic = lam_F == 0
         T1 = np.where(elastic, T0, _times_exp(T0, log_T1))
         T2 = np.where(elastic, T0, _times_exp(T0, log_T2))
-    return _scalar(T1), _scalar(T2)
+    return scalar(T1), scalar(T2)
