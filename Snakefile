@@ -1,8 +1,7 @@
 # brazilnut: every figure of Trujillo & Herrmann, Physica A 330 (2003) 519, from
 # config/config.yaml. `snakemake --cores all` builds them all, `... paper` the paper's five.
-# Stages: workflow/rules/evaluate.smk (results/*.csv), plot.smk (figures/*). See README.md.
-
-from pathlib import Path
+# Stages: workflow/rules/evaluate.smk (results/*.csv), plot.smk (figures/*), and the optional
+# methods.smk and evidence.smk. Adding a figure: README.md, *Adding a figure*.
 
 from snakemake.utils import min_version
 
@@ -29,17 +28,17 @@ PAPER = ["fig1_profiles", "fig2_tau", "fig3_velocity", "fig4_height", "fig5_sett
 OTHER = []  # figures beyond the paper's: `all` builds them, `paper` does not
 EXTRA = []  # other files `all` builds
 
-# Optional stages, included once they exist; their figure names are fixed by their issues.
-# Issue 4, methods: speed/accuracy chart and stability map, enabled by its block `methods:`
-# in the config (scenes there, the methods' settings in methods.smk).
-if Path(workflow.basedir, "workflow/rules/methods.smk").exists() and "methods" in config:
+# Optional stages, each switched on by its block in the config (the scenes are there,
+# the stage's own settings in its rules file) and adding its figures to `all`.
+# Methods (README, *Methods*): speed/accuracy chart and stability map.
+if "methods" in config:
 
     include: "workflow/rules/methods.smk"
 
     OTHER += ["speed_accuracy", "stability_map"]
 
-# Issue 5, evidence: enabled by its block `evidence:` in the config.
-if Path(workflow.basedir, "workflow/rules/evidence.smk").exists() and "evidence" in config:
+# Evidence (README, *Which claims survive*): what the replication says about the claims.
+if "evidence" in config:
 
     include: "workflow/rules/evidence.smk"
 

@@ -1,4 +1,4 @@
-"""The claims computations (workflow/scripts/evidence_claims.py): each verdict follows from
+"""The claims computations (workflow/scripts/tabulate_claims.py): each verdict follows from
 the numbers by its stated criterion. Tables are built here from the library at small grids;
 the synthetic "measured" points are test inputs, never data."""
 import itertools
@@ -8,13 +8,13 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
-import evidence_claims as ec
-from brazilnut import Scene, height, settling_velocity, temperature_ratio
+import tabulate_claims as ec
+from brazilnut import EXPANSION_FORMS, SCENE_KEYS, Scene, height, settling_velocity, temperature_ratio
 from brazilnut.threshold import apparent_threshold
 
 FIG3 = dict(D=2, e=0.83, nu=0.34, N=5000.0, r0_ratio=2.0, r_F=0.1, rho=2.7, T0=30e6, g=100.0)
 FIG5 = dict(D=2, e=0.85, nu=0.25, N=5000.0, r0_ratio=2.0, r_F=0.75, rho=2.7, T0=126e6, g=100.0)
-KEYS = list(ec.SCENE_KEYS)
+KEYS = list(SCENE_KEYS)
 
 
 def table(base, quantity, phis, **sweep):
@@ -123,7 +123,7 @@ def test_duran_fit_is_not_testable_without_points(fig5):
 
 def test_duran_fit_follows_chi2_of_points_against_the_model(fig5):
     phi = np.linspace(5, 12, 6)
-    model = {form: np.asarray(settling_velocity(Scene(**FIG5, phi=phi), "linearised", form)) for form in ec.FORMS}
+    model = {form: np.asarray(settling_velocity(Scene(**FIG5, phi=phi), "linearised", form)) for form in EXPANSION_FORMS}
     pts = duran_points(model["corrected"], 0.05 * model["corrected"])
     c = ec.claim_duran_fit(fig5, pts, 2.0, 0.3)
     assert c["verdict"] == "printed: contradicted; corrected: supported"

@@ -1,6 +1,6 @@
 """tests/methods: where each method of issue 4 works, where it fails and why.
 
-The 50-digit reference is workflow/scripts/mp_reference.py (mpmath, never imports
+The 50-digit reference is workflow/scripts/common/reference_model.py (mpmath, never imports
 brazilnut), the one the stability map and the speed/accuracy chart use; it is
 cross-checked here against the independent transcription tests/mpref.py.
 """

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 import brazilnut as bn
-import mp_reference as mpr
+from common import reference_model as mpr
 from conftest import FIG3, ROOT
-from stability_map_status import classify
+from common.method_status import classify
 
 # The grid of figures/stability_map (config/config.yaml, methods.stability_map): 1 - e and phi
 # logarithmic, Fig. 3 scene with N = 1e6.

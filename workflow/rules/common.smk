@@ -9,7 +9,7 @@ import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import update_config, validate
 
-SCENE_KEYS = ("D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g")
+from brazilnut import SCENE_KEYS
 
 # The scene keys each quantity depends on. An evaluation job's params carry only these,
 # so Snakemake's params trigger reruns it exactly when one of them changes (tau is
@@ -33,7 +33,13 @@ OPTIONS = {
 
 ENV = "../envs/brazilnut.yaml"  # conda env of every rule, relative to this directory
 STYLE = "matplotlibrc"  # the committed figure style
-COMMON = "workflow/scripts/_common.py"  # helpers every script imports
+# Modules of workflow/scripts/common/ (README, *The workflow*); a rule lists those its script imports.
+TABLES = "workflow/scripts/common/tables.py"  # scene tables and tidy CSVs: every script
+PLOTTING = "workflow/scripts/common/plotting.py"  # style, labels, reproducible saves: every plot
+EXPERIMENTAL_DATA = "workflow/scripts/common/experimental_data.py"  # loads and checks data/
+EXPERIMENTAL_OVERLAY = "workflow/scripts/common/experimental_overlay.py"  # data/ points on Figs. 4 and 5
+REFERENCE_MODEL = "workflow/scripts/common/reference_model.py"  # the model at 50 digits (mpmath)
+METHOD_STATUS = "workflow/scripts/common/method_status.py"  # ok / inaccurate / failed
 
 
 def _library_sources():

@@ -8,7 +8,7 @@ rule profiles:
     """T1(r), T2(r) [erg] on 0 <= r <= r0: Eqs. (Temp12D), (Temp22D) and their 3D forms."""
     input:
         LIBRARY,
-        common=COMMON,
+        tables=TABLES,
     output:
         "results/{figure}.csv",
     wildcard_constraints:
@@ -28,7 +28,7 @@ rule tau:
     """tau = T1(0)/T2(0) (Fig. 2): depends on D, e, nu, phi, N and r0_ratio only."""
     input:
         LIBRARY,
-        common=COMMON,
+        tables=TABLES,
     output:
         "results/{figure}.csv",
     wildcard_constraints:
@@ -48,7 +48,7 @@ rule velocity:
     """Rise velocity u(t) [cm/s], Eq. (u)."""
     input:
         LIBRARY,
-        common=COMMON,
+        tables=TABLES,
     output:
         "results/{figure}.csv",
     wildcard_constraints:
@@ -68,7 +68,7 @@ rule height:
     """Intruder height z(t) [cm], Eq. (z)."""
     input:
         LIBRARY,
-        common=COMMON,
+        tables=TABLES,
     output:
         "results/{figure}.csv",
     wildcard_constraints:
@@ -88,7 +88,7 @@ rule settling:
     """Settling velocity u_s [cm/s], Eq. (us) with g restored."""
     input:
         LIBRARY,
-        common=COMMON,
+        tables=TABLES,
     output:
         "results/{figure}.csv",
     wildcard_constraints:

@@ -1,19 +1,19 @@
-# Evidence stage (issue 5): what the replication can say about the paper's claims.
+# Evidence stage: what the replication can say about the paper's claims (README, *Which
+# claims survive*). Included by the Snakefile when the config has its block `evidence:`.
 #
-#   config evidence.<figure> -> results/<figure>.csv -> figures/<figure>.png|pdf|csv
+#   config evidence.<figure> -> rule evaluate_<figure> -> results/<figure>.csv
+#                            -> rule plot_<figure> -> figures/<figure>.png|pdf|csv
 #       observation_threshold  apparent threshold phi vs observation time (Sec. V's argument)
 #       sensitivity            u_s vs phi, r0_ratio and N varied one at a time
 #       model_error            linearised vs exact field over (phi, e), D = 2 and 3
-#   figures/*.csv + data/ + library -> figures/claims.md (the claims table)
+#   figures/*.csv + data/ + library -> rule tabulate_claims -> figures/claims.md (the claims table)
 #
 # Experimental data and their format: data/README.md (loaded and checked by
-# workflow/scripts/evidence_data.py). The quotes are checked verbatim against the paper's
-# LaTeX by tests/evidence/test_data_loader.py, not here: the claims table must not depend
-# on where the repository sits.
+# workflow/scripts/common/experimental_data.py). The quotes are checked verbatim against the
+# paper's LaTeX by tests/evidence/test_data_loader.py, not here: the claims table must not
+# depend on where the repository sits.
 
 EVIDENCE = config["evidence"]
-EVIDENCE_COMMON = "workflow/scripts/evidence_common.py"
-EVIDENCE_DATA = "workflow/scripts/evidence_data.py"
 # The experimental data (data/README.md): fixed files of the repository, not parameters.
 EVIDENCE_FILES = {
     "duran": "data/duran1994_points.csv",  # Fig. 5 points (Ref. [5]); ships with no rows
@@ -29,66 +29,63 @@ EVIDENCE_SCHEMAS = [
 ]
 
 
-rule evidence_observation_threshold:
+rule evaluate_observation_threshold:
     """Apparent threshold phi: the smallest phi >= 1 with z(t_obs) >= detection height."""
     input:
         LIBRARY,
-        common=COMMON,
-        evidence=EVIDENCE_COMMON,
+        tables=TABLES,
     output:
         "results/observation_threshold.csv",
     params:
         block=EVIDENCE["observation_threshold"],
     log:
-        "logs/evidence/observation_threshold.log",
+        "logs/evaluate/observation_threshold.log",
     conda:
         ENV
     script:
-        "../scripts/evidence_evaluate_threshold.py"
+        "../scripts/evaluate_observation_threshold.py"
 
 
-rule evidence_sensitivity:
+rule evaluate_sensitivity:
     """u_s against phi with r0_ratio, then N, varied one at a time at the Fig. 5 scene."""
     input:
         LIBRARY,
-        common=COMMON,
-        evidence=EVIDENCE_COMMON,
+        tables=TABLES,
     output:
         "results/sensitivity.csv",
     params:
         block=EVIDENCE["sensitivity"],
     log:
-        "logs/evidence/sensitivity.log",
+        "logs/evaluate/sensitivity.log",
     conda:
         ENV
     script:
-        "../scripts/evidence_evaluate_sensitivity.py"
+        "../scripts/evaluate_sensitivity.py"
 
 
-rule evidence_model_error:
+rule evaluate_model_error:
     """tau and u_s of the linearised against the exact field over (phi, e)."""
     input:
         LIBRARY,
-        common=COMMON,
-        evidence=EVIDENCE_COMMON,
+        tables=TABLES,
     output:
         "results/model_error.csv",
     params:
         block=EVIDENCE["model_error"],
     log:
-        "logs/evidence/model_error.log",
+        "logs/evaluate/model_error.log",
     conda:
         ENV
     script:
-        "../scripts/evidence_evaluate_model_error.py"
+        "../scripts/evaluate_model_error.py"
 
 
-rule evidence_plot_observation_threshold:
+rule plot_observation_threshold:
     input:
         data="results/observation_threshold.csv",
         style=STYLE,
-        common=COMMON,
-        evidence=EVIDENCE_COMMON,
+        tables=TABLES,
+        plotting=PLOTTING,
     output:
         png=report("figures/observation_threshold.png", caption="../report/observation_threshold.rst", category="Evidence"),
         pdf="figures/observation_threshold.pdf",
@@ -99,19 +96,19 @@ rule evidence_plot_observation_threshold:
         duran_observation_s=EVIDENCE["observation_threshold"]["duran_observation_s"],
         detection=EVIDENCE["observation_threshold"]["detection"],
     log:
-        "logs/evidence/plot_observation_threshold.log",
+        "logs/plot/observation_threshold.log",
     conda:
         ENV
     script:
-        "../scripts/evidence_plot_threshold.py"
+        "../scripts/plot_observation_threshold.py"
 
 
-rule evidence_plot_sensitivity:
+rule plot_sensitivity:
     input:
         data="results/sensitivity.csv",
         style=STYLE,
-        common=COMMON,
-        evidence=EVIDENCE_COMMON,
+        tables=TABLES,
+        plotting=PLOTTING,
     output:
         png=report("figures/sensitivity.png", caption="../report/sensitivity.rst", category="Evidence"),
         pdf="figures/sensitivity.pdf",
@@ -120,19 +117,19 @@ rule evidence_plot_sensitivity:
         scene=EVIDENCE["sensitivity"]["scene"],
         vary=EVIDENCE["sensitivity"]["vary"],
     log:
-        "logs/evidence/plot_sensitivity.log",
+        "logs/plot/sensitivity.log",
     conda:
         ENV
     script:
-        "../scripts/evidence_plot_sensitivity.py"
+        "../scripts/plot_sensitivity.py"
 
 
-rule evidence_plot_model_error:
+rule plot_model_error:
     input:
         data="results/model_error.csv",
         style=STYLE,
-        common=COMMON,
-        evidence=EVIDENCE_COMMON,
+        tables=TABLES,
+        plotting=PLOTTING,
     output:
         png=report("figures/model_error.png", caption="../report/model_error.rst", category="Evidence"),
         pdf="figures/model_error.pdf",
@@ -141,20 +138,20 @@ rule evidence_plot_model_error:
         scene=EVIDENCE["model_error"]["scene"],
         contours=EVIDENCE["model_error"]["contours"],
     log:
-        "logs/evidence/plot_model_error.log",
+        "logs/plot/model_error.log",
     conda:
         ENV
     script:
-        "../scripts/evidence_plot_model_error.py"
+        "../scripts/plot_model_error.py"
 
 
-rule evidence_claims:
+rule tabulate_claims:
     """figures/claims.md from the run's figure CSVs, the data files and the library."""
     input:
         LIBRARY,
         EVIDENCE_SCHEMAS,
-        common=COMMON,
-        loader=EVIDENCE_DATA,
+        tables=TABLES,
+        loader=EXPERIMENTAL_DATA,
         fig2_tau="figures/fig2_tau.csv",
         fig4_height="figures/fig4_height.csv",
         fig5_settling="figures/fig5_settling.csv",
@@ -173,8 +170,8 @@ rule evidence_claims:
             },
         },
     log:
-        "logs/evidence/claims.log",
+        "logs/tabulate/claims.log",
     conda:
         ENV
     script:
-        "../scripts/evidence_claims.py"
+        "../scripts/tabulate_claims.py"

@@ -1,14 +1,14 @@
-# Methods stage (issue 4): the closed form against the naive transcription and the
-# numerical solvers of brazilnut.numerics, as a speed/accuracy chart and a stability map.
-# Included by the Snakefile when this file exists; `all` builds both figures.
+# Methods stage: the closed form against the naive transcription and the numerical
+# solvers of brazilnut.numerics, as a speed/accuracy chart and a stability map (README,
+# *Methods*). Included by the Snakefile when the config has its block `methods:`.
 #
-#   mpmath reference (cached; never reads the library):
-#       results/methods/reference_tau.csv, reference_z.csv    (chart scenes)
-#       results/methods/reference_map_D{D}.csv                 (map scenes)
-#   measurement (reads the library):
-#       results/methods/speed_accuracy.csv                     (timings: not byte-stable)
-#       results/methods/stability_map_D{D}.csv
-#   figures: figures/speed_accuracy.{png,pdf,csv}, figures/stability_map.{png,pdf,csv}
+#   mpmath reference (cached; never calls the library), rules reference_X:
+#       results/reference/speed_accuracy_tau.csv, speed_accuracy_z.csv   (chart scenes)
+#       results/reference/stability_map_D{D}.csv                        (map scenes)
+#   measurement (calls the library), rules measure_X:
+#       results/speed_accuracy.csv                                      (timings: not byte-stable)
+#       results/stability_map_D{D}.csv
+#   figures, rules plot_X: figures/speed_accuracy.{png,pdf,csv}, figures/stability_map.{png,pdf,csv}
 #
 # The scenes (and the map's grid) are in config/config.yaml under `methods:`, checked by
 # the schema like every scene; the methods' own settings (what is swept, repeats, caps)
@@ -58,37 +58,35 @@ STABILITY = {
 
 METHODS_DIMS = [int(D) for D in (STABILITY["scene"]["D"] if isinstance(STABILITY["scene"]["D"], list)
                                   else [STABILITY["scene"]["D"]])]
-METHODS_REFERENCE = "workflow/scripts/mp_reference.py"
-METHODS_STATUS = "workflow/scripts/stability_map_status.py"
 
 
-rule methods_reference_speed:
+rule reference_speed_accuracy:
     """tau and z of the chart's scenes at 50 digits (mpmath): cached, re-plotting never recomputes it."""
     input:
-        common=COMMON,
-        mp=METHODS_REFERENCE,
+        tables=TABLES,
+        model=REFERENCE_MODEL,
     output:
-        tau="results/methods/reference_tau.csv",
-        z="results/methods/reference_z.csv",
+        tau="results/reference/speed_accuracy_tau.csv",
+        z="results/reference/speed_accuracy_z.csv",
     params:
         scene=SPEED["scene"],
         field=SPEED["field"],
         log10_t=SPEED["log10_t_over_tau_r"],
     log:
-        "logs/methods/reference_speed.log",
+        "logs/reference/speed_accuracy.log",
     conda:
         ENV
     script:
-        "../scripts/speed_accuracy_reference.py"
+        "../scripts/reference_speed_accuracy.py"
 
 
-rule methods_reference_map:
+rule reference_stability_map:
     """Delta T on the stability map's grid for one D at 50 digits (mpmath): cached."""
     input:
-        common=COMMON,
-        mp=METHODS_REFERENCE,
+        tables=TABLES,
+        model=REFERENCE_MODEL,
     output:
-        "results/methods/reference_map_D{D}.csv",
+        "results/reference/stability_map_D{D}.csv",
     wildcard_constraints:
         D="2|3",
     params:
@@ -97,22 +95,22 @@ rule methods_reference_map:
         one_minus_e=STABILITY["one_minus_e"],
         phi=STABILITY["phi"],
     log:
-        "logs/methods/reference_map_D{D}.log",
+        "logs/reference/stability_map_D{D}.log",
     conda:
         ENV
     script:
-        "../scripts/stability_map_reference.py"
+        "../scripts/reference_stability_map.py"
 
 
-rule speed_accuracy_measure:
+rule measure_speed_accuracy:
     """Seconds per scene and worst relative error of every method and setting (timings vary)."""
     input:
         LIBRARY,
-        common=COMMON,
-        tau="results/methods/reference_tau.csv",
-        z="results/methods/reference_z.csv",
+        tables=TABLES,
+        tau="results/reference/speed_accuracy_tau.csv",
+        z="results/reference/speed_accuracy_z.csv",
     output:
-        "results/methods/speed_accuracy.csv",
+        "results/speed_accuracy.csv",
     params:
         tau=SPEED["tau"],
         z=SPEED["z"],
@@ -120,40 +118,41 @@ rule speed_accuracy_measure:
         batch=SPEED["batch"],
     threads: 1024  # capped at --cores: the job runs alone while it times (workflow.cores breaks --report)
     log:
-        "logs/methods/speed_accuracy_measure.log",
+        "logs/measure/speed_accuracy.log",
     conda:
         ENV
     script:
-        "../scripts/speed_accuracy_measure.py"
+        "../scripts/measure_speed_accuracy.py"
 
 
-rule stability_map_solve:
+rule measure_stability_map:
     """Every method at every point of one D's grid: status ok / inaccurate / failed."""
     input:
         LIBRARY,
-        common=COMMON,
-        status=METHODS_STATUS,
-        reference="results/methods/reference_map_D{D}.csv",
+        tables=TABLES,
+        status=METHOD_STATUS,
+        reference="results/reference/stability_map_D{D}.csv",
     output:
-        "results/methods/stability_map_D{D}.csv",
+        "results/stability_map_D{D}.csv",
     wildcard_constraints:
         D="2|3",
     params:
         methods=STABILITY["methods"],
         ok_rtol=STABILITY["ok_rtol"],
     log:
-        "logs/methods/stability_map_D{D}.log",
+        "logs/measure/stability_map_D{D}.log",
     conda:
         ENV
     script:
-        "../scripts/stability_map_solve.py"
+        "../scripts/measure_stability_map.py"
 
 
 rule plot_speed_accuracy:
     input:
-        data="results/methods/speed_accuracy.csv",
+        data="results/speed_accuracy.csv",
         style=STYLE,
-        common=COMMON,
+        tables=TABLES,
+        plotting=PLOTTING,
     output:
         png=report("figures/speed_accuracy.png", caption="../report/speed_accuracy.rst", category="Methods"),
         pdf="figures/speed_accuracy.pdf",
@@ -163,14 +162,15 @@ rule plot_speed_accuracy:
     conda:
         ENV
     script:
-        "../scripts/speed_accuracy_plot.py"
+        "../scripts/plot_speed_accuracy.py"
 
 
 rule plot_stability_map:
     input:
-        data=expand("results/methods/stability_map_D{D}.csv", D=METHODS_DIMS),
+        data=expand("results/stability_map_D{D}.csv", D=METHODS_DIMS),
         style=STYLE,
-        common=COMMON,
+        tables=TABLES,
+        plotting=PLOTTING,
     output:
         png=report("figures/stability_map.png", caption="../report/stability_map.rst", category="Methods"),
         pdf="figures/stability_map.pdf",
@@ -183,4 +183,4 @@ rule plot_stability_map:
     conda:
         ENV
     script:
-        "../scripts/stability_map_plot.py"
+        "../scripts/plot_stability_map.py"

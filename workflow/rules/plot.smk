@@ -7,7 +7,8 @@ rule plot_fig1_profiles:
     input:
         data="results/fig1_profiles.csv",
         style=STYLE,
-        common=COMMON,
+        tables=TABLES,
+        plotting=PLOTTING,
     output:
         png=report("figures/fig1_profiles.png", caption="../report/fig1_profiles.rst", category="Paper figures"),
         pdf="figures/fig1_profiles.pdf",
@@ -26,7 +27,8 @@ rule plot_fig2_tau:
     input:
         data="results/fig2_tau.csv",
         style=STYLE,
-        common=COMMON,
+        tables=TABLES,
+        plotting=PLOTTING,
     output:
         png=report("figures/fig2_tau.png", caption="../report/fig2_tau.rst", category="Paper figures"),
         pdf="figures/fig2_tau.pdf",
@@ -45,7 +47,8 @@ rule plot_fig3_velocity:
     input:
         data="results/fig3_velocity.csv",
         style=STYLE,
-        common=COMMON,
+        tables=TABLES,
+        plotting=PLOTTING,
     output:
         png=report("figures/fig3_velocity.png", caption="../report/fig3_velocity.rst", category="Paper figures"),
         pdf="figures/fig3_velocity.pdf",
@@ -64,11 +67,12 @@ rule plot_fig4_height:
     input:
         data="results/fig4_height.csv",
         style=STYLE,
-        common=COMMON,
+        tables=TABLES,
+        plotting=PLOTTING,
         points="data/cooke1996_points.csv",  # Cooke et al.'s heights (Fig. 4 inset), overlaid when it has rows (data/README.md)
         points_schema="data/schemas/cooke1996_points.schema.json",
-        overlay="workflow/scripts/evidence_overlay.py",
-        loader="workflow/scripts/evidence_data.py",
+        overlay=EXPERIMENTAL_OVERLAY,
+        loader=EXPERIMENTAL_DATA,
     output:
         png=report("figures/fig4_height.png", caption="../report/fig4_height.rst", category="Paper figures"),
         pdf="figures/fig4_height.pdf",
@@ -88,11 +92,12 @@ rule plot_fig5_settling:
     input:
         data="results/fig5_settling.csv",
         style=STYLE,
-        common=COMMON,
+        tables=TABLES,
+        plotting=PLOTTING,
         points="data/duran1994_points.csv",  # Duran et al.'s points, overlaid when it has rows (data/README.md)
         points_schema="data/schemas/duran1994_points.schema.json",
-        overlay="workflow/scripts/evidence_overlay.py",
-        loader="workflow/scripts/evidence_data.py",
+        overlay=EXPERIMENTAL_OVERLAY,
+        loader=EXPERIMENTAL_DATA,
     output:
         png=report("figures/fig5_settling.png", caption="../report/fig5_settling.rst", category="Paper figures"),
         pdf="figures/fig5_settling.pdf",

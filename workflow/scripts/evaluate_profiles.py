@@ -2,7 +2,7 @@
 
 from brazilnut import temperature_profiles
 
-from _common import evaluate, grid, log_to, write_csv
+from common.tables import evaluate, grid, log_to, write_csv
 
 log_to(snakemake)
 options = snakemake.params.options

@@ -3,7 +3,8 @@
 import numpy as np
 from matplotlib.patches import Circle
 
-from _common import label_scene, log_to, number, read_csv, save, start_figure, with_scene
+from common.plotting import label_scene, number, save, start_figure
+from common.tables import log_to, read_csv, with_scene
 
 log_to(snakemake)
 scene = snakemake.params.scene

@@ -1,6 +1,7 @@
 """Fig. 2: tau = T1(0)/T2(0) against phi, one panel per dimension, one colour per e."""
 
-from _common import label_scene, log_axis, log_to, read_csv, save, start_figure, with_scene
+from common.plotting import label_scene, log_axis, save, start_figure
+from common.tables import log_to, read_csv, with_scene
 
 log_to(snakemake)
 scene = snakemake.params.scene

@@ -1,6 +1,7 @@
 """Fig. 3: rise velocity u(t), one panel per form of C(nu), one colour per phi."""
 
-from _common import label_scene, log_to, read_csv, save, time_panels, with_scene
+from common.plotting import label_scene, save, time_panels
+from common.tables import log_to, read_csv, with_scene
 
 log_to(snakemake)
 scene = snakemake.params.scene

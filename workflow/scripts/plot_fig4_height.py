@@ -1,7 +1,8 @@
 """Fig. 4: intruder height z(t) over two minutes, one panel per form of C(nu), one colour per phi."""
 
-from _common import label_scene, log_to, read_csv, save, time_panels, with_scene
-from evidence_overlay import overlay_cooke
+from common.experimental_overlay import overlay_cooke
+from common.plotting import label_scene, save, time_panels
+from common.tables import log_to, read_csv, with_scene
 
 log_to(snakemake)
 scene = snakemake.params.scene

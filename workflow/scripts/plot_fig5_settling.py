@@ -1,7 +1,8 @@
 """Fig. 5: settling velocity u_s against phi, printed and corrected C(nu), Duran et al.'s phi_c marked."""
 
-from _common import label_scene, log_axis, log_to, read_csv, save, start_figure, with_scene
-from evidence_overlay import overlay_duran
+from common.experimental_overlay import overlay_duran
+from common.plotting import label_scene, log_axis, save, start_figure
+from common.tables import log_to, read_csv, with_scene
 
 log_to(snakemake)
 scene = snakemake.params.scene

@@ -11,8 +11,7 @@ import numpy as np
 from brazilnut import Scene, settling_velocity
 from brazilnut.motion import density_contrast
 
-from _common import log_to, values, write_csv
-from evidence_common import scalar_scene, tidy
+from common.tables import log_to, values, write_csv, scalar_scene, tidy
 
 log_to(snakemake)
 block = snakemake.params.block

@@ -4,8 +4,9 @@ import sys
 
 import pandas as pd
 
-from _common import SCENE_KEYS, grid, log_to, write_csv
-from mp_reference import Scene, as_columns
+from brazilnut import SCENE_KEYS  # the keys only: the reference never calls the library
+from common.reference_model import Scene, as_columns
+from common.tables import grid, log_to, write_csv
 
 log_to(snakemake)
 p = snakemake.params

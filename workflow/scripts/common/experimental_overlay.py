@@ -7,7 +7,7 @@ stops the plot job with a message naming file, row and column.
 
 import numpy as np
 
-from evidence_data import load_points
+from common.experimental_data import load_points
 
 def _note(ax, text):
     """An entry of the axes' legend without a line: the figure says there are no points."""

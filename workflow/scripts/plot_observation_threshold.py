@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from _common import label_scene, log_to, read_csv, save, start_figure
-from evidence_common import tidy
+from common.plotting import label_scene, save, start_figure
+from common.tables import log_to, read_csv, tidy
 
 log_to(snakemake)
 table = tidy(read_csv(snakemake.input.data))

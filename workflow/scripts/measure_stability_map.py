@@ -12,10 +12,10 @@ import warnings
 import numpy as np
 import pandas as pd
 
-from brazilnut import ConvergenceError, Scene, temperature_difference
+from brazilnut import SCENE_KEYS, ConvergenceError, Scene, temperature_difference
 
-from _common import SCENE_KEYS, log_to, read_csv, write_csv
-from stability_map_status import classify
+from common.method_status import classify
+from common.tables import log_to, read_csv, write_csv
 
 log_to(snakemake)
 warnings.simplefilter("ignore", RuntimeWarning)  # the naive form's overflows are the point

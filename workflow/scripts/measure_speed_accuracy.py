@@ -20,10 +20,8 @@ import warnings
 import numpy as np
 import pandas as pd
 
-from brazilnut import ConvergenceError, Scene, height, temperature_ratio
-from brazilnut import naive, numerics
-
-from _common import SCENE_KEYS, log_to, read_csv, write_csv
+from brazilnut import SCENE_KEYS, ConvergenceError, Scene, height, naive, numerics, temperature_ratio
+from common.tables import log_to, read_csv, write_csv
 
 log_to(snakemake)
 warnings.simplefilter("ignore", RuntimeWarning)

@@ -1,7 +1,7 @@
 """figures/sensitivity: u_s against phi, r0_ratio varied at the scene's N, then N at its r0_ratio."""
 
-from _common import label_scene, log_to, number, read_csv, save, start_figure
-from evidence_common import tidy
+from common.plotting import label_scene, number, save, start_figure
+from common.tables import log_to, read_csv, tidy
 
 log_to(snakemake)
 table = tidy(read_csv(snakemake.input.data))

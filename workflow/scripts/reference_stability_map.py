@@ -9,8 +9,9 @@ import sys
 import numpy as np
 import pandas as pd
 
-from _common import SCENE_KEYS, log_to, write_csv
-from mp_reference import Scene, as_columns
+from brazilnut import SCENE_KEYS  # the keys only: the reference never calls the library
+from common.reference_model import Scene, as_columns
+from common.tables import log_to, write_csv
 
 log_to(snakemake)
 p = snakemake.params

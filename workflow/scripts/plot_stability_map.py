@@ -5,7 +5,8 @@ import pandas as pd
 from matplotlib.colors import ListedColormap
 from matplotlib.patches import Patch
 
-from _common import log_to, read_csv, save, start_figure
+from common.plotting import save, start_figure
+from common.tables import log_to, read_csv
 
 log_to(snakemake)
 table = pd.concat([read_csv(path) for path in snakemake.input.data], ignore_index=True)

@@ -8,8 +8,7 @@ use the expansion of the row).
 
 from brazilnut import settling_velocity, temperature_ratio
 
-from _common import evaluate, grid, log_to, write_csv
-from evidence_common import tidy
+from common.tables import evaluate, grid, log_to, write_csv, tidy
 
 log_to(snakemake)
 block = snakemake.params.block

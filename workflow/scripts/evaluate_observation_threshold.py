@@ -10,8 +10,7 @@ import numpy as np
 from brazilnut import Scene
 from brazilnut.threshold import apparent_threshold
 
-from _common import log_to, write_csv
-from evidence_common import detection_heights, log_range, scalar_scene, tidy
+from common.tables import log_to, write_csv, detection_heights, log_range, scalar_scene, tidy
 
 log_to(snakemake)
 block = snakemake.params.block

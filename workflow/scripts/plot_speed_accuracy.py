@@ -2,7 +2,8 @@
 
 import numpy as np
 
-from _common import log_to, read_csv, save, start_figure
+from common.plotting import save, start_figure
+from common.tables import log_to, read_csv
 
 log_to(snakemake)
 table = read_csv(snakemake.input.data)

@@ -1,0 +1,1 @@
+"""Modules that several workflow scripts import (README, *The workflow*)."""
