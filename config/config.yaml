@@ -96,7 +96,7 @@ fig5_settling:
   expansion: [printed, corrected]
   phi_c: 3.3             # Duran et al.'s size threshold, marked on the plot (Sec. V)
 
-# Evidence (issue 5; workflow/rules/evidence.smk): the threshold argument, sensitivity,
+# Evidence (README, *Which claims survive*; workflow/rules/evidence.smk): the threshold argument, sensitivity,
 # model error and the claims table figures/claims.md. Experimental data (fixed files, not
 # parameters): data/README.md; Fig. 4 and Fig. 5 overlay their points when they have rows.
 evidence:
@@ -170,7 +170,7 @@ evidence:
     alpha_dT_small: 0.1              # beyond this, the first order of Eq. (vol) is off
     sensitivity_phi: [4.0, 8.0, 16.0]  # phi at which the sensitivity summary compares u_s
 
-# Methods (issue 4; workflow/rules/methods.smk): the scenes of the speed/accuracy chart and
+# Methods (README, *Methods*; workflow/rules/methods.smk): the scenes of the speed/accuracy chart and
 # of the stability map. The methods' own settings (tolerances swept, repeats, work caps)
 # are in methods.smk; the scenes are here and checked by the schema like every other.
 methods:
@@ -188,7 +188,7 @@ methods:
       g: 100.0
     field: [linearised, exact]
   stability_map:
-    scene:                 # Fig. 3 caption values with N = 1e6 (issue 4), so that lambda_I <
+    scene:                 # Fig. 3 caption values with N = 1e6, so that lambda_I <
       D: [2, 3]            #   lambda_F over the whole grid; e and phi stated here are the
       e: 0.83              #   caption's, and the map replaces them by the grid below
       nu: 0.34
@@ -202,6 +202,6 @@ methods:
     field: [linearised, exact]
     grid:                  # both logarithmic, ends included
       one_minus_e: {start: 1.0e-12, stop: 0.7, num: 8}
-      # phi up to 2000 (issue 4: at least 1000): in 3D xi_I / xi_F ~ (phi/2)^2 / (sqrt(2) N)
+      # phi up to 2000 (the map must reach 1000 at least): in 3D xi_I / xi_F ~ (phi/2)^2 / (sqrt(2) N)
       # reaches 1 (lambda_I = lambda_F, Delta T changes sign) at phi ~ 2380 for N = 1e6
       phi: {start: 1.1, stop: 2000.0, num: 8}

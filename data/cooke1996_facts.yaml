@@ -12,8 +12,8 @@ reference:
   authors: "Cooke et al."
   citation: "W. Cooke et al., Phys. Rev. E 53, 2812 (1996)"
   citation_provenance: >-
-    The LaTeX source has no bibliography; the journal reference is the one given in this
-    project's issue 5. The number [6] follows from the order of first citation
+    The LaTeX source has no bibliography; the journal reference was added by hand
+    from the citation. The number [6] follows from the order of first citation
     (Duran94 is [5]) and matches the Fig. 4 caption's "Ref.[6]".
 
 facts:

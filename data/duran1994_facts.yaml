@@ -20,8 +20,8 @@ reference:
   authors: "Duran et al."
   citation: "J. Duran et al., Phys. Rev. E 50, 5138 (1994)"
   citation_provenance: >-
-    The LaTeX source has no bibliography; the journal reference is the one given in this
-    project's issue 5. The number [5] follows from the order of first citation in the
+    The LaTeX source has no bibliography; the journal reference was added by hand
+    from the citation. The number [5] follows from the order of first citation in the
     introduction (Herrmann98, Rosato87, Duran93, Knight93, Duran94) and matches the
     Fig. 5 caption's "Ref.[5]".
 

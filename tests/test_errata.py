@@ -5,13 +5,20 @@ form is wrong (or, where the suspect turns out right, that it is right), and tha
 library uses the corrected form. Equation labels are the paper's \\label names.
 """
 import mpmath as mp
+from mpmath import mpf
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
 import brazilnut as bn
-import mpref
-from mpref import mpf
+from common import reference_model as mpref
+
+
+@pytest.fixture(autouse=True)
+def fifty_digits():
+    """This module's own mpmath arithmetic at the reference's precision, restored after."""
+    with mp.workdps(mpref.DPS):
+        yield
 
 EPS = mpf(10) ** -40
 SCENE = dict(D=2, e=0.83, nu=0.34, phi=4.0)

@@ -1,15 +1,23 @@
 """The region of Fig. 1 in the bed, and the density contrast alpha Delta T of Sec. IV,
-against the 50-digit reference (tests/mpref.py) and the geometry written out by hand."""
+against the 50-digit reference (workflow/scripts/common/reference_model.py) and the geometry written out by hand."""
 
 import math
 
+import mpmath as mp
 import pytest
 from mpmath import mpf
 
 import brazilnut as bn
 from brazilnut.motion import density_contrast
 
-import mpref
+from common import reference_model as mpref
+
+
+@pytest.fixture(autouse=True)
+def fifty_digits():
+    """This module's own mpmath arithmetic at the reference's precision, restored after."""
+    with mp.workdps(mpref.DPS):
+        yield
 
 
 @pytest.mark.parametrize("D", [2, 3])

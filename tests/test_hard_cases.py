@@ -1,4 +1,4 @@
-"""Hard cases of issue 2, each against the 50-digit reference (tests/mpref.py).
+"""Hard cases (README, *The closed form, rearranged so that it does not fail*), each against the 50-digit reference (workflow/scripts/common/reference_model.py).
 
 A naive float64 transcription of the printed formulas fails every one of these:
 T1(0) - T2(0) cancels for nearly elastic grains; 1 - e^2 cancels as e -> 1; the 3D
@@ -10,7 +10,14 @@ import numpy as np
 import pytest
 
 import brazilnut as bn
-import mpref
+from common import reference_model as mpref
+
+
+@pytest.fixture(autouse=True)
+def fifty_digits():
+    """This module's own mpmath arithmetic at the reference's precision, restored after."""
+    with mp.workdps(mpref.DPS):
+        yield
 
 RTOL = 1e-12
 FIELDS = mpref.FIELDS
@@ -18,7 +25,7 @@ FORMS = mpref.FORMS
 
 
 def _rtol_for(x):
-    """1e-12, times lambda r0 only where lambda r0 is in the thousands (issue 2's allowance)."""
+    """1e-12, times lambda r0 only where lambda r0 is in the thousands (the allowance for huge arguments)."""
     return RTOL * (x if x >= 1000.0 else 1.0)
 
 

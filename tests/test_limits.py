@@ -1,4 +1,4 @@
-"""Limits and invariances of the model (issue 2, "Limits and invariances")."""
+"""Limits and invariances of the model (the README's *The library* and *Errata*)."""
 import math
 
 import numpy as np
@@ -6,7 +6,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 import brazilnut as bn
-import mpref
+from common import reference_model as mpref
 
 FIELDS = mpref.FIELDS
 BASE = dict(e=0.83, nu=0.34, phi=4.0)

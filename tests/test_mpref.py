@@ -1,13 +1,21 @@
-"""Checks of the 50-digit reference (tests/mpref.py) itself, without brazilnut.
+"""Checks of the 50-digit reference (workflow/scripts/common/reference_model.py) itself, without brazilnut.
 
 If the reference were wrong every comparison against it would be meaningless, so these
 re-derive its building blocks a second, independent way (mpmath's half-order Bessel
 functions, mpmath.diff of the ODE, the boundary and matching conditions).
 """
 import mpmath as mp
+from mpmath import mpf
 import pytest
 
-import mpref
+from common import reference_model as mpref
+
+
+@pytest.fixture(autouse=True)
+def fifty_digits():
+    """This module's own mpmath arithmetic at the reference's precision, restored after."""
+    with mp.workdps(mpref.DPS):
+        yield
 
 SCENES = [
     dict(D=2, e=0.83, nu=0.34, phi=4.0),
@@ -31,7 +39,7 @@ def test_3d_radial_functions_are_half_order_modified_bessel_functions(x):
 @pytest.mark.parametrize("D", [2, 3])
 @pytest.mark.parametrize("x", ["1e-8", "0.5", "3", "25"])
 def test_radial_functions_obey_derivative_convention(D, x):
-    # I1 = I0', K1 = -K0' (2D Bessel identities; 3D the convention of issue 2)
+    # I1 = I0', K1 = -K0' (2D Bessel identities; 3D the README's convention, *Conventions where the paper is silent or inconsistent*)
     x = mp.mpf(x)
     _, i1, _, k1 = mpref.radial(D, x)
     assert mp.almosteq(mp.diff(lambda s: mpref.radial(D, s)[0], x), i1, rel_eps=mp.mpf(10) ** -35)

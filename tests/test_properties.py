@@ -6,7 +6,7 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import brazilnut as bn
-import mpref
+from common import reference_model as mpref
 
 CLOSE = {2: math.pi / (2 * math.sqrt(3)), 3: math.pi / (3 * math.sqrt(2))}
 SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -68,7 +68,7 @@ def _relative_decay_rate_gap(kw, field):
     """|lambda_F - lambda_I| / lambda_F from the reference (inf for e = 1: no crossing there).
 
     Delta T is proportional to h(lambda_F r_I) - h(lambda_I r_I), which cancels as the gap
-    closes: its relative error grows like eps / gap, the ill-conditioned case of issue 2.
+    closes: its relative error grows like eps / gap, the ill-conditioned case of the README's *The closed form, rearranged*.
     """
     lI, lF = mpref.Ref(**kw).lambdas(field)
     return float(abs(lF - lI) / lF) if lF != 0 else float("inf")
@@ -158,7 +158,7 @@ def test_tau_is_invariant_under_grain_size_density_temperature_and_gravity(kw, f
 def test_random_scenes_match_the_50_digit_reference(kw, field, form):
     s, R = bn.Scene(**kw), mpref.Ref(**kw)
     x = float(max(R.lambdas(field)) * R.r0)
-    rtol = 1e-12 * (x if x >= 1000.0 else 1.0)  # issue 2: a factor lambda r0 only in the thousands
+    rtol = 1e-12 * (x if x >= 1000.0 else 1.0)  # a factor lambda r0 allowed only in the thousands
     mpref.assert_matches(bn.temperature_ratio(s, field=field), R.tau(field), rtol, what=f"tau {kw} {field}")
     # DeltaT: relative bound, or rtol T2(0) in absolute terms only near lambda_I = lambda_F,
     # where DeltaT passes through zero (elsewhere, e.g. e -> 1, the bound stays relative)

@@ -1,16 +1,24 @@
-"""Every returned value within 1e-12 relative of the 50-digit reference (tests/mpref.py).
+"""Every returned value within 1e-12 relative of the 50-digit reference (workflow/scripts/common/reference_model.py).
 
 Scenes span D = 2, 3, both fields, both expansions, intruders smaller and larger than the
 grains, lambda_I below and above lambda_F. The reference is the mpmath transcription of the
 paper's formulas; nothing here is copied from the library.
 """
 import mpmath as mp
+from mpmath import mpf
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
 import brazilnut as bn
-import mpref
+from common import reference_model as mpref
+
+
+@pytest.fixture(autouse=True)
+def fifty_digits():
+    """This module's own mpmath arithmetic at the reference's precision, restored after."""
+    with mp.workdps(mpref.DPS):
+        yield
 
 RTOL = 1e-12
 

@@ -1,8 +1,8 @@
-"""tests/methods: where each method of issue 4 works, where it fails and why.
+"""tests/methods: where each method (README, *Methods*) works, where it fails and why.
 
 The 50-digit reference is workflow/scripts/common/reference_model.py (mpmath, never imports
-brazilnut), the one the stability map and the speed/accuracy chart use; it is
-cross-checked here against the independent transcription tests/mpref.py.
+brazilnut), the one the stability map, the speed/accuracy chart and every other test use;
+tests/test_mpref.py checks its building blocks a second, independent way.
 """
 
 import sys

@@ -66,7 +66,7 @@ def test_numerical_centre_temperatures_agree_with_closed_form_across_the_domain(
 @pytest.mark.parametrize("field", FIELDS)
 @pytest.mark.parametrize("D", [2, 3])
 def test_bvp_with_tol_1e_8_is_within_1e_6_of_the_closed_form(D, field):
-    """Issue 4, 'done when': method="bvp", tol=1e-8 within 1e-6 of the closed form (tau and Delta T)."""
+    """The methods' accuracy target: method="bvp", tol=1e-8 within 1e-6 of the closed form (tau and Delta T)."""
     for kw in DOMAIN:
         s = scene(D, **kw)
         assert_allclose(bn.temperature_ratio(s, field, method="bvp", tol=1e-8), bn.temperature_ratio(s, field),

@@ -1,10 +1,8 @@
 """The robust closed form is `ok` at every point of the stability map; the map's verdicts and
 its 50-digit reference are themselves checked."""
 
-import importlib.util
 import math
 
-import mpmath as mp
 import numpy as np
 import pytest
 
@@ -29,7 +27,7 @@ def test_closed_form_delta_T_is_ok_at_every_point_of_the_stability_map(D, field)
     got = bn.temperature_difference(s, field)  # one vectorised call for the whole grid
     bad = []
     for idx in np.ndindex(ome.shape):
-        ref = mpr.Scene(**dict(MAP_SCENE, D=D, e=1.0 - ome[idx], phi=phi[idx])).temperature_difference(field)
+        ref = mpr.Ref(**dict(MAP_SCENE, D=D, e=1.0 - ome[idx], phi=phi[idx])).dT(field)
         c = mpr.as_columns(ref)
         status, err = classify(float(got[idx]), c["reference"], c["ref_log10_abs"], c["ref_sign"], OK_RTOL)
         if status != "ok":
@@ -38,7 +36,7 @@ def test_closed_form_delta_T_is_ok_at_every_point_of_the_stability_map(D, field)
 
 
 def test_lambda_I_is_below_lambda_F_over_the_whole_map():
-    """The map's premise (issue 4): with N = 1e6, lambda_I < lambda_F, so Delta T > 0 everywhere."""
+    """The map's premise: with N = 1e6, lambda_I < lambda_F, so Delta T > 0 everywhere."""
     from brazilnut.temperature import decay_rates
     ome, phi = np.meshgrid(ONE_MINUS_E, PHI, indexing="ij")
     for D in (2, 3):
@@ -63,26 +61,6 @@ def test_lambda_I_is_below_lambda_F_over_the_whole_map():
 ])
 def test_stability_map_status_rules(value, reference, log10, sign, status):
     assert classify(value, reference, log10, sign, OK_RTOL)[0] == status
-
-
-def test_map_reference_agrees_with_the_independent_tests_reference():
-    """Two independent 50-digit transcriptions (matching solved directly with half-integer
-    Bessel functions here; extra working digits for 3D i1 in tests/mpref.py) agree."""
-    spec = importlib.util.spec_from_file_location("mpref", ROOT / "tests" / "mpref.py")
-    mpref = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mpref)
-    worst = mp.mpf(0)
-    with mp.workdps(50):
-        for D in (2, 3):
-            for field in ("linearised", "exact"):
-                for ome, phi in ((1e-12, 1.1), (0.17, 4.0), (0.7, 1000.0)):
-                    p = dict(MAP_SCENE, D=D, e=1 - ome, phi=phi)
-                    a = mpr.Scene(**p).temperature_difference(field)
-                    b = mpref.Ref(**p).dT(field)
-                    worst = max(worst, abs(a / b - 1))
-                    za, zb = mpr.Scene(**p).height(1e-6, field), mpref.Ref(**p).z(1e-6, field, "printed")
-                    worst = max(worst, abs(za / zb - 1))
-    assert worst < 1e-30  # 50 digits less the 12 that 1 - e^2 at 1 - e = 1e-12 costs
 
 
 def test_committed_stability_map_is_the_grid_checked_here_and_closed_form_is_ok_on_it():

@@ -1,4 +1,4 @@
-"""Where each method fails, and why (issue 4: "test stability where methods fail").
+"""Where each method fails, and why (README, *Methods*).
 
 Each test pins one failure of figures/stability_map.* at a scene of its own, with the
 mechanism in the docstring; references are 50-digit (workflow/scripts/common/reference_model.py).
@@ -12,18 +12,15 @@ from numpy.testing import assert_allclose
 
 import brazilnut as bn
 from common import reference_model as mpr
-from brazilnut import ConvergenceError, naive, numerics
+from brazilnut import SCENE_KEYS, ConvergenceError, naive, numerics
 from brazilnut.motion import relaxation_time
 from brazilnut.temperature import decay_rates
 from conftest import FIG3
 
-SCENE_KEYS = ("D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g")
-
-
 def both(**kw):
-    """(brazilnut.Scene, 50-digit reference Scene) of the Fig. 3 scene with kw changed."""
+    """(brazilnut.Scene, 50-digit reference Ref) of the Fig. 3 scene with kw changed."""
     p = dict(FIG3, **kw)
-    return bn.Scene(**p), mpr.Scene(**{k: p[k] for k in SCENE_KEYS})
+    return bn.Scene(**p), mpr.Ref(**{k: p[k] for k in SCENE_KEYS})
 
 
 def rel(value, reference):
@@ -44,12 +41,12 @@ def test_naive_delta_T_loses_its_digits_to_cancellation_near_e_equal_1(D, field)
     """T1(0) - T2(0) of two floats that agree to ~12 digits keeps ~4: relative error
     ~ eps T2 / Delta T ~ 1e-16 / 1e-12. The closed form computes T2 expm1(p log R) instead."""
     s, ref = both(D=D, e=1 - 1e-12, N=1e6)
-    exact = ref.temperature_difference(field)
-    assert float(exact / ref.centre(field)[1]) < 1e-9  # Delta T / T2: nearly equal numbers
+    exact = ref.dT(field)
+    assert float(exact / ref.T2(0, field)) < 1e-9  # Delta T / T2: nearly equal numbers
     assert rel(bn.temperature_difference(s, field, method="closed-form-naive"), exact) > 1e-6
     assert rel(bn.temperature_difference(s, field), exact) < 1e-13
     # tau = T1 / T2 has no such difference: the naive ratio stays accurate
-    assert rel(bn.temperature_ratio(s, field, method="closed-form-naive"), ref.temperature_ratio(field)) < 1e-13
+    assert rel(bn.temperature_ratio(s, field, method="closed-form-naive"), ref.tau(field)) < 1e-13
 
 
 def test_naive_nan_where_theta_underflows_and_I0_overflows():
@@ -59,7 +56,7 @@ def test_naive_nan_where_theta_underflows_and_I0_overflows():
     s, ref = both(D=2, e=0.3, phi=2000.0, N=1e6)
     lam_F = decay_rates(s, "exact")[1]
     assert lam_F * s.r_I > 354 and lam_F * s.r0 > 713
-    exact = ref.temperature_difference("exact")
+    exact = ref.dT("exact")
     assert 1e-300 < float(exact) < 1e-100
     assert np.isnan(bn.temperature_difference(s, "exact", method="closed-form-naive"))
     assert rel(bn.temperature_difference(s, "exact"), exact) < 1e-12 * float(lam_F * s.r0)
@@ -73,7 +70,7 @@ def test_naive_3d_i1_cancels_at_small_arguments_but_theta_does_not_feel_it():
     assert rel(i1(np.float64(1e-7)), 1e-7 / 3) > 1e-3
     s, ref = both(D=3, e=1 - 1e-12, N=1e6, phi=1.1)
     assert rel(bn.temperature_ratio(s, "linearised", method="closed-form-naive"),
-               ref.temperature_ratio("linearised")) < 1e-13
+               ref.tau("linearised")) < 1e-13
 
 
 def test_naive_is_nan_for_perfectly_elastic_grains():
@@ -88,7 +85,7 @@ def test_naive_height_cancels_at_short_times():
     equal numbers for t << tau_r (relative error ~ eps tau_r^2 / t^2)."""
     s, ref = both(D=2)
     t = float(relaxation_time(s)) * 1e-6
-    exact = ref.height(t)
+    exact = ref.z(t, "linearised", "printed")
     assert rel(naive.height(s, t), exact) > 1e-6
     assert rel(bn.height(s, t), exact) < 1e-13
 
@@ -96,7 +93,7 @@ def test_naive_height_cancels_at_short_times():
 # ---------------------------------------------------------------- bvp
 def test_bvp_with_a_loose_tolerance_is_inaccurate_but_converges():
     s, ref = both(D=3, e=0.5, phi=16.0)
-    exact = ref.temperature_ratio("linearised")
+    exact = ref.tau("linearised")
     loose = rel(bn.temperature_ratio(s, method="bvp", tol=1e-3), exact)
     tight = rel(bn.temperature_ratio(s, method="bvp", tol=1e-8), exact)
     assert 1e-7 < loose < 1e-2
@@ -108,7 +105,7 @@ def test_bvp_delta_T_is_inaccurate_near_e_equal_1():
     In log T both are resolved far below tol when T ~ T0 (log T ~ 1e-12), yet the difference
     still keeps only ~4 digits: `inaccurate` on the map (> 1e-8)."""
     s, ref = both(D=2, e=1 - 1e-12, N=1e6, phi=4.0)
-    assert rel(bn.temperature_difference(s, method="bvp"), ref.temperature_difference("linearised")) > 1e-6
+    assert rel(bn.temperature_difference(s, method="bvp"), ref.dT("linearised")) > 1e-6
 
 
 def test_bvp_raises_convergence_error_naming_method_scene_and_remedy():
@@ -146,19 +143,19 @@ def test_shooting_is_accurate_just_below_blow_up():
     s, ref = both(D=2, e=0.3, phi=1000.0, N=1e6)
     assert decay_rates(s, "linearised")[1] * s.r0 > 300
     assert rel(bn.temperature_difference(s, method="shooting", rtol=1e-12),
-               ref.temperature_difference("linearised")) < 1e-8
+               ref.dT("linearised")) < 1e-8
 
 
 def test_shooting_with_a_loose_rtol_is_inaccurate():
     s, ref = both(D=3, e=0.5, phi=16.0)
-    assert rel(bn.temperature_ratio(s, method="shooting", rtol=1e-4), ref.temperature_ratio("linearised")) > 1e-6
+    assert rel(bn.temperature_ratio(s, method="shooting", rtol=1e-4), ref.tau("linearised")) > 1e-6
 
 
 # ---------------------------------------------------------------- finite differences
 @pytest.mark.parametrize("field", ["linearised", "exact"])
 def test_finite_differences_on_a_coarse_grid_are_inaccurate_and_converge_at_second_order(field):
     s, ref = both(D=3, e=0.5, phi=16.0)
-    exact = ref.temperature_ratio(field)
+    exact = ref.tau(field)
     errors = [rel(bn.temperature_ratio(s, field, method="finite-difference", n=n), exact) for n in (50, 100, 200)]
     assert errors[0] > 1e-3  # too coarse
     assert_allclose(np.log2(np.array(errors[:-1]) / errors[1:]), 2.0, atol=0.15)  # O(h^2)
@@ -168,7 +165,7 @@ def test_finite_differences_with_lambda_h_large_are_wildly_wrong_but_positive():
     """lambda h >> 1: the discrete decay per step is ~1 / (lambda h)^2 instead of e^{-lambda h}."""
     s, ref = both(D=2, e=0.3, phi=1000.0, N=1e6)
     value = bn.temperature_difference(s, method="finite-difference", n=100)
-    assert value > 0 and rel(value, ref.temperature_difference("linearised")) > 1.0
+    assert value > 0 and rel(value, ref.dT("linearised")) > 1.0
 
 
 def test_finite_differences_raise_convergence_error_when_newton_runs_out_of_iterations():

@@ -83,7 +83,7 @@ def test_good_override_from_the_command_line_is_read_as_a_number(tree):
 def test_committed_config_states_all_ten_keys_of_every_scene():
     jsonschema.validate(CONFIG, SCHEMA)
     scenes = {name: block["scene"] for name, block in CONFIG.items() if "scene" in block}
-    # the evidence (issue 5) and methods (issue 4) stages keep theirs one level down
+    # the evidence and methods stages keep theirs one level down
     for stage in ("evidence", "methods"):
         scenes.update({f"{stage}.{name}": block["scene"] for name, block in CONFIG.get(stage, {}).items()
                        if isinstance(block, dict) and "scene" in block})

@@ -181,9 +181,9 @@ $defs:
     additionalProperties: false
     required: [start, stop, num]
 
-  # ---- evidence (issue 5; workflow/rules/evidence.smk) -------------------------------
+  # ---- evidence (README, *Which claims survive*; workflow/rules/evidence.smk) -------------------------------
   evidence:
-    description: "the evidence figures and the claims table (issue 5)"
+    description: "the evidence figures and the claims table"
     type: object
     additionalProperties: false
     required: [observation_threshold, sensitivity, model_error, claims]
@@ -339,9 +339,9 @@ $defs:
     allOf:
       - {$ref: "#/$defs/scene/allOf/0"}
 
-  # ---- methods (issue 4; workflow/rules/methods.smk) ---------------------------------
+  # ---- methods (README, *Methods*; workflow/rules/methods.smk) ---------------------------------
   methods:
-    description: "the scenes of the speed/accuracy chart and the stability map (issue 4)"
+    description: "the scenes of the speed/accuracy chart and the stability map"
     type: object
     additionalProperties: false
     required: [speed_accuracy, stability_map]

@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 from brazilnut import SCENE_KEYS  # the keys only: the reference never calls the library
-from common.reference_model import Scene, as_columns
+from common.reference_model import Ref, as_columns
 from common.tables import log_to, write_csv
 
 log_to(snakemake)
@@ -28,8 +28,8 @@ for field in p.field:
     for ome in one_minus_e:
         for phi in phis:
             scene = dict(p.scene, e=1.0 - ome, phi=float(phi))
-            ref = Scene(**{k: scene[k] for k in SCENE_KEYS})
+            ref = Ref(**{k: scene[k] for k in SCENE_KEYS})
             rows.append({**scene, "field": field, "one_minus_e": ome,
-                         **as_columns(ref.temperature_difference(field))})
+                         **as_columns(ref.dT(field))})
         print(f"  D = {p.scene['D']} {field}: {len(rows)}/{total} points", file=sys.stderr, flush=True)
 write_csv(pd.DataFrame(rows), snakemake.output[0])

@@ -1,4 +1,4 @@
-"""Experimental points on the paper's Fig. 4 and Fig. 5 (issue 5), or a note that there are none.
+"""Experimental points on the paper's Fig. 4 and Fig. 5, or a note that there are none.
 
 Called by plot_fig4_height.py and plot_fig5_settling.py with the path of the points CSV
 (data/README.md); the file is checked by evidence_data.load_points, so a malformed file
