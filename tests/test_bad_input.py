@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import brazilnut as bn
+from brazilnut import SCENE_KEYS
 
 VALID = dict(D=2, e=0.83, nu=0.34, phi=4.0, N=5000.0, r0_ratio=2.0, r_F=0.1, rho=2.7, T0=30e6, g=100.0)
 
@@ -72,7 +73,7 @@ def test_outer_radius_must_exceed_intruder_radius(value):
     _raises([repr(value), str(value)], [RANGE["r0_ratio"]], r0_ratio=value)
 
 
-@pytest.mark.parametrize("name", ["e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g"])
+@pytest.mark.parametrize("name", [key for key in SCENE_KEYS if key != "D"])
 @pytest.mark.parametrize("value", ["high", None])
 def test_non_numeric_parameters_are_rejected(name, value):
     # still a ValueError (not TypeError) naming the parameter, the value and what is allowed

@@ -5,9 +5,8 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
-from brazilnut import Scene, height, settling_velocity, temperature_ratio
+from brazilnut import SCENE_KEYS, Scene, height, settling_velocity, temperature_ratio
 
-SCENE_KEYS = ["D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g"]
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +28,7 @@ def scene(rows):
 def test_csv_starts_with_the_full_scene_and_has_17_digit_floats(figures, name):
     path = figures / f"{name}.csv"
     table = read(path)
-    assert list(table.columns[:10]) == SCENE_KEYS
+    assert list(table.columns[:10]) == list(SCENE_KEYS)
     text = path.read_text().splitlines()[1]
     assert any(len(cell.replace(".", "").replace("-", "").lstrip("0").split("e")[0]) == 17 for cell in text.split(","))
 

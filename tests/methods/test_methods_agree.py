@@ -6,11 +6,10 @@ from hypothesis import given, settings, strategies as st
 from numpy.testing import assert_allclose
 
 import brazilnut as bn
-from brazilnut import numerics
+from brazilnut import FIELDS, numerics
 from brazilnut.motion import relaxation_time
 from conftest import FIG3
 
-FIELDS = ["linearised", "exact"]
 
 # Scenes across the valid domain where the field spans moderate decay (lambda_F r0 up to ~60):
 # dilute and dense, small and large intruders, nearly elastic and very inelastic grains,

@@ -7,7 +7,7 @@ import jsonschema
 import pytest
 import yaml
 
-from brazilnut import Scene
+from brazilnut import SCENE_KEYS, Scene
 from workflow_helpers import PAPER, ROOT, copy_workflow, snakemake
 
 SCHEMA = yaml.safe_load((ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text())
@@ -90,7 +90,7 @@ def test_committed_config_states_all_ten_keys_of_every_scene():
     assert {"methods.speed_accuracy", "methods.stability_map"} <= set(scenes)
     assert set(PAPER) <= set(scenes)
     for figure, scene in scenes.items():
-        assert list(scene) == ["D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g"], figure
+        assert list(scene) == list(SCENE_KEYS), figure
 
 
 # The schema's ranges are the ones Scene enforces: probe each key at and around its bounds.

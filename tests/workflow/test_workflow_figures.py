@@ -9,10 +9,9 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
-from brazilnut import Scene, height, rise_velocity, settling_velocity, temperature_profiles, temperature_ratio
+from brazilnut import SCENE_KEYS, Scene, height, rise_velocity, settling_velocity, temperature_profiles, temperature_ratio
 from workflow_helpers import PAPER, ROOT, copy_workflow, snakemake
 
-SCENE_KEYS = ["D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g"]
 
 # figure -> (columns after the scene, the library call that recomputes a group of rows)
 FIGURES = {
@@ -41,7 +40,7 @@ def scene_of(rows):
 @pytest.mark.parametrize("figure", PAPER)
 def test_figure_csv_is_tidy_with_the_full_scene_on_every_row(built, figure):
     table = read(built / "figures" / f"{figure}.csv")
-    assert list(table.columns) == SCENE_KEYS + FIGURES[figure][0]
+    assert list(table.columns) == list(SCENE_KEYS) + FIGURES[figure][0]
     assert len(table) > 10 and not table.isna().any().any()
     assert np.isfinite(table[QUANTITIES[figure]].to_numpy()).all()
 

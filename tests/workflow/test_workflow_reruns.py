@@ -8,10 +8,9 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
-from brazilnut import Scene, temperature_profiles, temperature_ratio
+from brazilnut import SCENE_KEYS, Scene, temperature_profiles, temperature_ratio
 from workflow_helpers import PAPER, planned_jobs, snakemake
 
-SCENE_KEYS = ["D", "e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g"]
 
 
 def plan(tree, *config):
