@@ -6,11 +6,10 @@ from hypothesis import given, settings, strategies as st
 from numpy.testing import assert_allclose
 
 import brazilnut as bn
-from brazilnut import numerics
+from brazilnut import FIELDS, numerics
 from brazilnut.motion import relaxation_time
 from conftest import FIG3
 
-FIELDS = ["linearised", "exact"]
 
 # Scenes across the valid domain where the field spans moderate decay (lambda_F r0 up to ~60):
 # dilute and dense, small and large intruders, nearly elastic and very inelastic grains,
@@ -66,7 +65,7 @@ def test_numerical_centre_temperatures_agree_with_closed_form_across_the_domain(
 @pytest.mark.parametrize("field", FIELDS)
 @pytest.mark.parametrize("D", [2, 3])
 def test_bvp_with_tol_1e_8_is_within_1e_6_of_the_closed_form(D, field):
-    """Issue 4, 'done when': method="bvp", tol=1e-8 within 1e-6 of the closed form (tau and Delta T)."""
+    """The methods' accuracy target: method="bvp", tol=1e-8 within 1e-6 of the closed form (tau and Delta T)."""
     for kw in DOMAIN:
         s = scene(D, **kw)
         assert_allclose(bn.temperature_ratio(s, field, method="bvp", tol=1e-8), bn.temperature_ratio(s, field),

@@ -1,8 +1,12 @@
-"""50-digit reference transcription of Trujillo & Herrmann, Physica A 330 (2003) 519.
+"""The model of Trujillo & Herrmann, Physica A 330 (2003) 519, at 50 digits (mpmath).
 
-Independent of the code under test: this module never imports ``brazilnut``.
-Every formula is transcribed from the paper (shared/paper/trujillo-herrmann-2003.tex,
-equation labels in comments) with the conventions of issue 2:
+The one reference every comparison uses: the tests (tests/test_reference_values.py and
+others, as ``mpref``) and the methods stage (the speed/accuracy chart and the stability
+map, rules reference_speed_accuracy and reference_stability_map). It never imports
+``brazilnut``: every formula is transcribed from the paper (shared/paper/
+trujillo-herrmann-2003.tex, equation labels in comments) with the conventions of the
+README (*Conventions where the paper is silent or inconsistent*), so that the library is
+measured against an independent evaluation:
 
 * n = D nu / (Omega_D r_F^D), V = N/n, r_I = phi r_F, r0 = r0_ratio r_I,
   m_F = (4 pi/3) rho r_F^3, m_I = phi^3 m_F (spheres in both D);
@@ -19,28 +23,48 @@ equation labels in comments) with the conventions of issue 2:
 
 Inputs are Python/numpy floats; each is converted exactly to an ``mpf`` so the reference
 is the 50-digit value of the formulas at exactly the float64 inputs the library sees.
+mpmath's exponent range is unbounded, so lambda r0 in the thousands needs no scaling.
+
+Precision: importing this module changes nothing. Every function and method below works
+at (at least) DPS digits and restores mpmath's precision on return; a caller that does
+its own mpmath arithmetic on the results sets its own, ``with mpmath.workdps(DPS):``.
 """
 from __future__ import annotations
+
+import functools
 
 import mpmath as mp
 from mpmath import mpf
 
-mp.mp.dps = 50
+DPS = 50
+
+
+def _at_dps(f):
+    """f evaluated at max(DPS, the caller's) digits, mpmath's precision restored after."""
+    @functools.wraps(f)
+    def at_dps(*args, **kwargs):
+        with mp.workdps(max(DPS, mp.mp.dps)):
+            return f(*args, **kwargs)
+    return at_dps
+
 
 FIELDS = ("linearised", "exact")
 FORMS = ("printed", "corrected")
 
-# T = f**POWER[field], f the linear field variable (w or U)
-POWER = {"linearised": mpf(2), "exact": mpf(2) / 3}
-# lambda^2 = LAMBDA2_FACTOR[field] * xi / kappa0
-LAMBDA2_FACTOR = {"linearised": mpf(1) / 2, "exact": mpf(3) / 2}
+# T = f**POWER[field], f the linear field variable (w or U); lambda^2 = LAMBDA2_FACTOR[field]
+# * xi / kappa0. At DPS digits: mpf(2) / 3 at mpmath's default precision would keep 15.
+with mp.workdps(DPS):
+    POWER = {"linearised": mpf(2), "exact": mpf(2) / 3}
+    LAMBDA2_FACTOR = {"linearised": mpf(1) / 2, "exact": mpf(3) / 2}
 
 
+@_at_dps
 def omega(D):
     """Surface area of the unit sphere in D dimensions, Omega_D = 2 pi^{D/2}/Gamma(D/2)."""
     return 2 * mp.pi ** (mpf(D) / 2) / mp.gamma(mpf(D) / 2)
 
 
+@_at_dps
 def g0(D, nu):
     """Pair correlation at contact: (Verlet) in 2D, (Carnahan) in 3D."""
     nu = mpf(nu)
@@ -49,12 +73,14 @@ def g0(D, nu):
     return (2 - nu) / (2 * (1 - nu) ** 3)  # Eq. (Carnahan)
 
 
+@_at_dps
 def eos_f(D, nu):
     """f(nu) in (eqstate): p = (1+e)/2 n T f, f = 1 + Omega_D/(2D) n g0 (2 r_F)^D = 1 + 2^{D-1} nu g0."""
     nu = mpf(nu)
     return 1 + 2 ** (D - 1) * nu * g0(D, nu)
 
 
+@_at_dps
 def C_printed(D, nu):
     """C(nu) exactly as printed in Appendix B."""
     nu = mpf(nu)
@@ -63,6 +89,7 @@ def C_printed(D, nu):
     return (nu**3 - nu**2 - nu - 1) * (nu - 1) / (nu**4 - 4 * nu**3 + 4 * nu**2 + 4 * nu + 1)
 
 
+@_at_dps
 def C_corrected(D, nu):
     """C = T alpha from (eqstate) at constant p: alpha = -(1/n) dn/dT = f / (T (f + nu f')).
 
@@ -74,6 +101,7 @@ def C_corrected(D, nu):
     return f / (f + nu * fp)
 
 
+@_at_dps
 def C(D, nu, form):
     if form == "printed":
         return C_printed(D, nu)
@@ -90,12 +118,13 @@ def _boost(x):
     return max(0, int(-2 * mp.log10(abs(x)))) + 10
 
 
+@_at_dps
 def radial(D, x):
     """(I0, I1, K0, K1) at x for dimension D.
 
     2D: modified Bessel functions of the first/second kind (mpmath.besseli/besselk).
     3D: i0 = sinh x/x, i1 = i0' = (x cosh x - sinh x)/x^2, k0 = e^{-x}/x,
-        k1 = -k0' = e^{-x}(1 + x)/x^2  (the convention of issue 2 for (theta3)).
+        k1 = -k0' = e^{-x}(1 + x)/x^2  (the README's convention for (theta3)).
     """
     x = mpf(x)
     if D == 2:
@@ -112,6 +141,7 @@ def radial(D, x):
     return (i0, i1, k0, k1)
 
 
+@_at_dps
 def radial_I0(D, x):
     x = mpf(x)
     if x == 0:
@@ -119,6 +149,7 @@ def radial_I0(D, x):
     return mp.besseli(0, x) if D == 2 else mp.sinh(x) / x
 
 
+@_at_dps
 def radial_K0(D, x):
     x = mpf(x)
     return mp.besselk(0, x) if D == 2 else mp.exp(-x) / x
@@ -314,6 +345,25 @@ class Ref:
         return self.u_s(field, form) * val
 
 
+# Every method and property of Ref at DPS digits (see the module docstring).
+for _name, _member in list(vars(Ref).items()):
+    if isinstance(_member, property):
+        setattr(Ref, _name, property(_at_dps(_member.fget)))
+    elif callable(_member) and (not _name.startswith("_") or _name == "__init__"):
+        setattr(Ref, _name, _at_dps(_member))
+
+
+@_at_dps
+def as_columns(x):
+    """A DPS-digit value as CSV columns: the correctly rounded float64 (0 or inf outside
+    its normal range), log10 |x| and the sign, and the value as text with 25 digits."""
+    x = mpf(x)
+    sign = int(mp.sign(x))
+    log10_abs = float(mp.log10(abs(x))) if x != 0 else float("-inf")
+    return {"reference": float(x), "ref_log10_abs": log10_abs, "ref_sign": sign,
+            "ref_text": mp.nstr(x, 25)}
+
+
 # ---------------------------------------------------------------- comparison helper
 import numpy as _np  # noqa: E402
 
@@ -321,6 +371,7 @@ TINY = _np.finfo(float).tiny  # smallest normal float64
 HUGE = _np.finfo(float).max
 
 
+@_at_dps
 def assert_matches(got, ref, rtol, atol=0.0, what=""):
     """Assert a float64 result against an mpf reference.
 

@@ -1,4 +1,4 @@
-"""Experimental points on the paper's Fig. 4 and Fig. 5 (issue 5), or a note that there are none.
+"""Experimental points on the paper's Fig. 4 and Fig. 5, or a note that there are none.
 
 Called by plot_fig4_height.py and plot_fig5_settling.py with the path of the points CSV
 (data/README.md); the file is checked by evidence_data.load_points, so a malformed file
@@ -7,7 +7,7 @@ stops the plot job with a message naming file, row and column.
 
 import numpy as np
 
-from evidence_data import load_points
+from common.experimental_data import load_points
 
 def _note(ax, text):
     """An entry of the axes' legend without a line: the figure says there are no points."""
