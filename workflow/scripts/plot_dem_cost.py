@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from _common import log_axis, log_to, save, start_figure
+from common.plotting import log_axis, save, start_figure
+from common.tables import log_to
 from brazilnut.dem.analysis import rise
 from common.dem_data import BED_KEYS
 
@@ -62,6 +63,7 @@ for ax, (column, label) in zip(axes[0], [("rise_velocity", "standard error of th
                 label="default sweep" if i == 0 else None)
     ax.set(xscale="log", yscale="log", xlabel="cost [grain-steps]  (seeds × simulated time × bed size)", ylabel=label)
     log_axis(ax.xaxis)
+    log_axis(ax.yaxis)
     ax.legend(loc="lower left", fontsize=7)
 per_step = (runs["wall_s"] / runs["grain_steps"]).median()
 fig.suptitle("DEM: cost of an estimate against its precision (seeds 2…n along each line, more simulated time darker)\n"

@@ -6,7 +6,8 @@ it exceed the grains' in a driven bed, so it is shown but is no evidence for the
 import numpy as np
 import pandas as pd
 
-from _common import log_axis, log_to, save, start_figure
+from common.plotting import log_axis, save, start_figure
+from common.tables import log_to
 from common.dem_data import BED_KEYS, is_scan, seed_means
 
 log_to(snakemake)
@@ -33,27 +34,27 @@ axes[0, 0].set(xscale="log", xlabel="granular temperature T(h) [erg]", ylabel="h
                title="2D bed: T against height (seed means)")
 axes[0, 1].set(xlabel="packing fraction ν(h) (sphere cross-sections)", ylabel="height h [grain diameters]",
                title="2D bed: ν against height", xlim=(0, None))
-log_axis(axes[0, 0].xaxis)
+log_axis(axes[0, 0].xaxis, powers=False)
 for ax in axes[0]:
     ax.legend(loc="upper right", fontsize=8)
 
-markers = {"2d": "o", "2d_walls": "s", "3d": "^"}
+markers = {"2d": "o", "2d_walls": "s", "3d": "^"}  # the convergence variants are in the CSV and README
 quantities = [("shell_T_ratio", "T_shell / T_far", "-"), ("intruder_T_ratio", "T_intruder / T_far", ":")]
-for j, (geometry, rows) in enumerate(means.groupby("geometry", sort=False)):
-    marker = markers.get(geometry, "D")
+for j, (geometry, rows) in enumerate(means[means["geometry"].isin(markers)].groupby("geometry", sort=False)):
+    marker = markers[geometry]
     for k, (q, label, line) in enumerate(quantities):
         axes[1, 0].errorbar(rows["phi"], rows[q], yerr=2 * rows[f"{q}_sem"], marker=marker, linestyle=line,
                             color=f"C{k}", capsize=3, label=f"{label}, {geometry}")
     axes[1, 1].errorbar(rows["phi"], rows["density_deficit"], yerr=2 * rows["density_deficit_sem"], marker=marker,
                         color="C2", capsize=3, label=geometry)
 axes[1, 0].axhline(1.0, color="0.4", linewidth=0.9, linestyle=":")
-axes[1, 0].set(yscale="log", xlabel="size ratio φ", ylabel="temperature ratio",
+axes[1, 0].set(yscale="log", xlabel="size ratio φ", ylabel="temperature ratio", ylim=(0.5, 80),
                title="around the intruder (r_I < r < r0 = 2 r_I) and the intruder itself")
 axes[1, 1].axhline(0.0, color="0.4", linewidth=0.9, linestyle=":")
 axes[1, 1].set(xlabel="size ratio φ", ylabel="1 − ν_shell / ν_far",
                title="density deficit of the shell (model: α ΔT)")
 log_axis(axes[1, 0].yaxis, powers=False)
-axes[1, 0].legend(loc="upper left", fontsize=7, ncols=2)
+axes[1, 0].legend(loc="center right", fontsize=7)
 axes[1, 1].legend(loc="upper right", fontsize=8)
 fig.suptitle("DEM (LAMMPS): temperature and density of the vibrated bed; error bars 2 standard errors over seeds\n"
              "a simulation, not Duran et al.'s experiment")

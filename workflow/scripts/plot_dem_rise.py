@@ -6,7 +6,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from _common import log_to, save, start_figure
+from common.plotting import save, start_figure
+from common.tables import log_to
 from common.dem_data import BED_KEYS, is_scan
 
 log_to(snakemake)
@@ -17,7 +18,7 @@ table = pd.concat([runs[scene].merge(pd.read_csv(paths[run]), on="run") for run 
                   ignore_index=True)
 
 main = [g for g in dict.fromkeys(runs["geometry"]) if not is_scan(g)]
-fig, axes = start_figure(snakemake, layout="fixed", margins={"left": 0.08, "wspace": 0.25, "hspace": 0.42, "top": 0.87},
+fig, axes = start_figure(snakemake, layout="fixed", margins={"left": 0.07, "wspace": 0.2, "hspace": 0.42, "top": 0.85},
                          nrows=2, ncols=2, squeeze=False)
 panels = [("2d", "2D, periodic sides"), ("2d_walls", "2D, side walls"), ("3d", "3D, periodic box")]
 phis = sorted(runs.loc[~runs["geometry"].map(is_scan), "phi"].unique())
@@ -35,11 +36,11 @@ for ax, (geometry, title) in zip(axes.flat, panels):
         for seed, curve in table[(table["geometry"] == "2d") & (table["phi"] == 4.0)].groupby("seed"):
             ax.plot(curve["t"], curve["z_mean"] / (2 * curve["r_F"].iloc[0]), color="0.55", linewidth=0.8,
                     label="φ = 4, periodic sides" if seed == 1 else None)
-    ax.set(xlabel="time since the drive started [s]", ylabel="height of the centre [grain diameters]", title=title,
+    ax.set(xlabel="time since the drive started [s]", ylabel="height z [grain diameters]", title=title,
            ylim=(0, None))
     if rows.empty:
         ax.text(0.5, 0.5, "no runs", transform=ax.transAxes, ha="center")
-    ax.legend(loc="lower right", fontsize=7, ncols=3)
+    ax.legend(loc="center", fontsize=7, ncols=3)
 
 ax = axes[1, 1]
 scan = runs[runs["geometry"].map(is_scan)]
@@ -53,7 +54,7 @@ if default is not None:
             markerfacecolor="none", markeredgecolor="k", label="chosen drive")
 ax.axhline(1.0, color="0.4", linestyle=":", linewidth=0.9)
 scan_phi = f"{scan['phi'].iloc[0]:g}" if len(scan) else ""
-ax.set(xlabel="Γ = A (2π f)² / g", ylabel=f"climb at φ = {scan_phi} [grain diameters]",
+ax.set(xlabel="Γ = A (2π f)² / g", ylabel=f"climb at φ = {scan_phi} [d]",
        title=f"drive scan (one seed, {scan['sim_time_s'].max():g} s each)" if len(scan) else "drive scan: none")
 ax.legend(loc="upper left", fontsize=8)
 first = runs.iloc[0]
