@@ -229,8 +229,8 @@ dem:
     depth: 14              # layers poured; >= 3 intruder diameters (12 at phi = 4)
     sides: periodic        # no side walls: no wall-driven convection
     floor: rough           # a layer of grains glued to the vibrated floor
-    f_hz: 10.0             # chosen from the scan below (README, "The DEM stage"): the largest
-    Gamma: 2.5             #   rise of the phi = 4 intruder; Gamma = A (2 pi f)^2 / g (A = 3.1 d)
+    f_hz: 10.0             # chosen from the scan below (README, "The DEM stage"): the fastest
+    Gamma: 2.5             #   climb of the phi = 4 intruder; Gamma = A (2 pi f)^2 / g (A = 3.1 d)
     sim_time_s: 5.0        # vibrated time, after settle_time_s of settling (the rise takes ~2 s)
     settle_time_s: 0.3
     dt_fraction: 0.05      # dt = 0.05 binary contact times (20 steps per contact)
