@@ -49,6 +49,7 @@ if "evidence" in config:
 # publishes into data/dem/; `all` only draws the committed data there.
 if "dem" in config:
 
+    include: "workflow/rules/dem_common.smk"
     include: "workflow/rules/dem.smk"
     include: "workflow/rules/dem_plot.smk"
 

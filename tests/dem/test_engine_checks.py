@@ -356,9 +356,19 @@ def temperatures(frames: analysis.Frames, bed: Bed, L: float) -> dict:
     T_intruder_vs_grains = m[I] * np.sum((v[:, I] - V) ** 2, axis=1) / D
     raw = np.sum(m[g] * np.sum(v[:, g] ** 2, axis=2), axis=1) / (D * len(g))
     # the library: local_fields with r0 beyond the box puts every grain in the intruder's
-    # slab and in its shell r_I < r < r0 (no grain is "far")
+    # slab and in its shell r_I < r < r0 (no grain is "far"), each weighted by its overlap
+    # with the shell: its whole disc, less the sliver inside r_I while it touches the intruder
     fields = analysis.local_fields(frames, r_I=bed.r_I, r0=2.0 * L)
-    assert_allclose(fields["T_shell"], T_grains, rtol=1e-10)
+    sep = frames.pos[:, g] - frames.pos[:, I][:, None]
+    sep[..., :-1] -= L * np.round(sep[..., :-1] / L)  # the library wraps the horizontal only
+    dist = np.linalg.norm(sep, axis=2)
+    rad = frames.radius[g]
+    weight = np.pi * rad**2 - analysis.overlap_with_ball(np.broadcast_to(rad, dist.shape), bed.r_I, dist, D)
+    energy = m[g] * np.sum((v[:, g] - V[:, None]) ** 2, axis=2)
+    n = len(g)
+    T_shell = n / (n - 1) * np.sum(weight * energy, axis=1) / (D * weight.sum(axis=1))
+    assert_allclose(fields["T_shell"], T_shell, rtol=1e-10)
+    assert_allclose(T_shell, T_grains, rtol=1e-2)  # the slivers are tiny: the weights barely matter
     assert_allclose(fields["T_intruder"], T_intruder_vs_grains, rtol=1e-10)
     every_grain = np.zeros(v.shape[1], bool)
     every_grain[g] = True

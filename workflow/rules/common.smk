@@ -81,6 +81,11 @@ def _typed(value):
     return _number(value) if isinstance(value, str) else value
 
 
+def _referenced(schema, reference):
+    """The schema a "$ref" of this file names ("#/$defs/name")."""
+    return schema["$defs"][reference.rsplit("/", 1)[1]]
+
+
 def _subschema(schema, node, key):
     """The schema that node gives to its entry key (a property name or a list index)."""
     while node is not None:
@@ -89,7 +94,7 @@ def _subschema(schema, node, key):
         if isinstance(key, str) and key in node.get("properties", {}):
             return node["properties"][key]
         reference = node.get("$ref", "")
-        node = schema["$defs"][reference.rsplit("/", 1)[1]] if reference else None
+        node = _referenced(schema, reference) if reference else None
     return None
 
 
@@ -122,7 +127,7 @@ def config_problem(error, schema):
     if error.validator in ("additionalProperties", "unevaluatedProperties"):
         known = dict(error.schema.get("properties", {}))
         if "$ref" in error.schema:  # keys allowed through a reference count too
-            known.update(schema["$defs"][error.schema["$ref"].rsplit("/", 1)[1]].get("properties", {}))
+            known.update(_referenced(schema, error.schema["$ref"]).get("properties", {}))
         unknown = sorted(set(error.instance) - set(known), key=str)[0]
         hint = ""
         if not path and unknown in SCENE_KEYS:

@@ -174,8 +174,8 @@ def local_fields(frames: Frames, r_I: float, r0: float):
 
     The slab is |h - h_I| < r0 over the whole width; its grains' mean velocity is the local
     mean flow, subtracted before any fluctuation energy is taken (from the intruder's too).
-    "far": grains in the slab farther than r0 from the intruder's centre; "shell": grains with
-    r_I < r < r0. nu_far counts centres (unbiased away from the intruder) and is NaN in a
+    "far": grains in the slab farther than r0 from the intruder's centre; "shell": the grains
+    overlapping the annulus r_I < r < r0, each weighted by its overlap with it. nu_far counts centres (unbiased away from the intruder) and is NaN in a
     frame whose slab reaches below the floor's rest height 0 (its area would count space no
     grain can fill); nu_shell is the exact overlap of the grains with the annulus (see the
     module's docstring).
@@ -202,18 +202,24 @@ def local_fields(frames: Frames, r_I: float, r0: float):
         mean = v[slab].mean(axis=0)
         n = int(slab.sum())
         correction = n / (n - 1)  # the slab's mean is estimated from the same grains
-        for name, members in (("far", slab & (r > r0)), ("shell", slab & (r > r_I) & (r < r0))):
-            if members.sum():
-                out[f"T_{name}"][f] = correction * np.mean(mass[members] * np.sum((v[members] - mean) ** 2, axis=1)) / D
+        energy = mass * np.sum((v - mean) ** 2, axis=1)
+        far = slab & (r > r0)
+        if far.any():
+            out["T_far"][f] = correction * np.mean(energy[far]) / D
+        # the shell's grains: every grain overlapping the annulus, weighted by its overlap (as
+        # in nu_shell); a shell thinner than a grain (phi = 1) still holds its neighbours
+        near = r < r0 + rad
+        weight = np.zeros(len(r))
+        weight[near] = (overlap_with_ball(rad[near], r0, r[near], D) - overlap_with_ball(rad[near], r_I, r[near], D))
+        if weight.sum() > 0:
+            out["T_shell"][f] = correction * np.sum(weight * energy) / (D * weight.sum())
         dv = frames.vel[f, frames.intruder] - mean
         out["T_intruder"][f] = frames.mass[frames.intruder] * float(dv @ dv) / D
         # far region: the slab (height 2 r0, full width) less the part of the r0-ball inside it
         slab_measure = 2 * r0 * W ** (D - 1) - ball_measure(r0, D)
         if centre[-1] - r0 >= 0.0:
             out["nu_far"][f] = sections[slab & (r > r0)].sum() / slab_measure
-        near = r < r0 + rad
-        inside = overlap_with_ball(rad[near], r0, r[near], D) - overlap_with_ball(rad[near], r_I, r[near], D)
-        out["nu_shell"][f] = inside.sum() / shell_measure
+        out["nu_shell"][f] = weight.sum() / shell_measure
     return out
 
 

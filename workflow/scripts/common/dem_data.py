@@ -15,7 +15,7 @@ import math
 import numpy as np
 import pandas as pd
 
-FLOAT_FORMAT = "%.10g"  # measurements: ten digits are far below their errors
+FLOAT_FORMAT = "%.17g"  # round trip: a run's row regenerates its bed (and its input) exactly
 
 #: Keys of a run's bed that the config's ``dem:`` block gives per geometry (over ``defaults``).
 BED_KEYS = ("D", "e", "kn", "contact", "tangential", "friction", "r_F", "rho", "polydispersity", "width",
