@@ -2,8 +2,6 @@
 provenance (the input script it ran, which the config regenerates byte for byte), and a
 committed input reruns: its first steps reproduce the committed start of the run."""
 
-import math
-import subprocess
 import sys
 from pathlib import Path
 
@@ -34,6 +32,12 @@ def bed_of(row) -> Bed:
     for k in ("D", "width", "depth", "frames_per_period", "seed"):
         keys[k] = int(keys[k])
     return Bed(**keys)
+
+
+def test_the_run_tables_name_every_key_of_a_bed():
+    from dataclasses import fields
+
+    assert set(BED_KEYS) == {f.name for f in fields(Bed)} - {"phi", "seed"}
 
 
 def test_the_committed_runs_are_the_sweep_the_config_asks_for(runs):

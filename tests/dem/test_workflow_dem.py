@@ -2,7 +2,6 @@
 through the same rules in a scratch copy (the real engine, well under a minute), and a bed
 the measurement cannot use stops the workflow with one line before any job starts."""
 
-import math
 import os
 import sys
 from pathlib import Path
@@ -71,7 +70,9 @@ def test_tiny_sweep_runs_the_engine_end_to_end_and_publishes_every_column(tiny_s
     for column in ("n_grains", "dt_s", "T_far_erg", "T_shell_erg", "T_intruder_erg", "nu_far", "nu_shell", "wall_s",
                    "rise_velocity_cm_s", "rise_velocity_err", "T_far_err", "nu_far_err"):
         values = main[column].to_numpy(float)
-        assert np.all(np.isfinite(values)) and np.all(values[column != "rise_velocity_cm_s"] >= 0), column
+        assert np.all(np.isfinite(values)), column
+        if column != "rise_velocity_cm_s":  # a velocity may be negative; sizes, times and errors not
+            assert np.all(values >= 0), column
     assert (main["n_grains"] > 100).all() and (main["n_grains"] < 300).all()
     assert (0 < main["nu_far"]).all() and (main["nu_far"] < 0.91).all()  # below hexagonal packing
     assert main["lammps_version"].str.contains("2025").all()
