@@ -252,7 +252,11 @@ dem:
     2d_kn_double:          # convergence: twice the stiffness
       kn: 2.0e+6
       phi: [4.0]
-      seeds: [1, 2, 3]
+      seeds: [1, 2, 3, 4, 5]
+    2d_kn_quad:            # convergence: four times the stiffness (doubling it failed the test)
+      kn: 4.0e+6
+      phi: [4.0]
+      seeds: [1, 2, 3, 4, 5]
     3d:                    # only in D = 3 does the model's u_s have consistent units; a small
       D: 3                 #   periodic box (8 x 8 grains, 8 layers: ~290 grains) and phi <= 2,
       width: 8             #   so that the sweep fits in its time (README, "The DEM stage")

@@ -104,3 +104,24 @@ def test_a_committed_input_reruns_its_first_steps(runs, tmp_path):
     np.testing.assert_allclose(now[..., 2:2 + D], then[..., 2:2 + D], rtol=0, atol=1e-9)  # cm
     np.testing.assert_allclose(now[..., 2 + D:], then[..., 2 + D:], rtol=1e-6, atol=1e-8)  # cm/s
     assert np.abs(now[-1, :, 2:2 + D] - now[0, :, 2:2 + D]).max() > 1e-4  # the grains did move
+
+
+def test_a_committed_input_runs_on_two_mpi_ranks(runs, tmp_path):
+    """The engine on 2 ranks (mpiexec from the mpich wheel), as `dem.engine.ranks: 2` runs it.
+
+    Not the same bed: LAMMPS draws the grains' random diameters and velocities per
+    processor, so a run's grains depend on its rank count (a sweep keeps one)."""
+    row = runs[runs["geometry"] == "2d"].iloc[0]
+    run = row["run"]
+    text = (ROOT / row["input"]).read_text()
+    first_run = f"run             {lammps_input.START_STEPS}\n"
+    (tmp_path / f"in.{run}").write_text(text[: text.index(first_run) + len(first_run)])
+    with open(tmp_path / "log.txt", "w") as log:
+        lammps.run(tmp_path / f"in.{run}", log, ranks=2)
+    assert "2 by 1 by 1 MPI processor grid" in (tmp_path / "log.txt").read_text() or \
+        "1 by 2 by 1 MPI processor grid" in (tmp_path / "log.txt").read_text()
+    steps, now = lammps.read_dump(tmp_path / f"start.{run}", lammps_input.START_COLUMNS[int(row["D"])])
+    committed = pd.read_csv(DATA / "trajectories" / f"{run}.start.csv")
+    assert np.array_equal(committed["step"].unique(), steps)
+    assert now.shape[1] == committed["id"].nunique()
+    assert np.all(np.isfinite(now))
