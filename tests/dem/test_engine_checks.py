@@ -51,6 +51,18 @@ def run_lammps(tmp_path: Path, name: str, lines: list[str]) -> float:
         return lammps.run(script, log)
 
 
+def dump_and_run(tmp_path: Path, name: str, lines: list[str], columns, every: int, steps: int):
+    """Append a dump of ``columns`` every ``every`` steps and a run of ``steps``, run the input
+    in.NAME and read the dump back: (timesteps, frames)."""
+    lines = lines + [
+        f"dump            frames all custom {every} dump.{name} {' '.join(columns)}",
+        "dump_modify     frames sort id format float %.17g",
+        f"run             {steps}",
+    ]
+    run_lammps(tmp_path, name, lines)
+    return lammps.read_dump(tmp_path / f"dump.{name}", columns)
+
+
 # -- the linear spring-dashpot, independently -----------------------------------------------
 def damping_ratio(e: float) -> float:
     """zeta of m s'' = -k s - 2 zeta sqrt(k m) s' whose half oscillation ends with
@@ -146,14 +158,8 @@ def collisions(tmp_path: Path, bed: Bed, target: str) -> dict:
         lines.append(f"fix             floor all wall/gran granular {lammps_input.contact_coefficients(bed)} zplane 0.0 NULL")
     if D == 2:
         lines.append("fix             plane all enforce2d")
-    lines += [
-        "thermo_modify   lost error",
-        f"dump            frames all custom 1 dump.collisions {' '.join(COLUMNS)}",
-        "dump_modify     frames sort id format float %.17g",
-        f"run             {steps}",
-    ]
-    run_lammps(tmp_path, "collisions", lines)
-    _, data = lammps.read_dump(tmp_path / "dump.collisions", COLUMNS)
+    lines.append("thermo_modify   lost error")
+    _, data = dump_and_run(tmp_path, "collisions", lines, COLUMNS, every=1, steps=steps)
     col = {c: i for i, c in enumerate(COLUMNS)}
     if target == "grain":
         x = data[:, 1::2, col["x"]] - data[:, 0::2, col["x"]]  # centre distance along x
@@ -305,12 +311,9 @@ def elastic_gas(tmp_path: Path, drift: float) -> dict:
         "fix             plane all enforce2d",
         "thermo          10000",
         "thermo_modify   lost error",
-        f"dump            frames all custom {FRAME_EVERY} dump.gas {' '.join(columns)}",
-        "dump_modify     frames sort id format float %.17g",
-        f"run             {EQUILIBRATION_STEPS + PRODUCTION_STEPS}",
     ]
-    run_lammps(tmp_path, "gas", lines)
-    steps, data = lammps.read_dump(tmp_path / "dump.gas", columns)
+    steps, data = dump_and_run(tmp_path, "gas", lines, columns, every=FRAME_EVERY,
+                               steps=EQUILIBRATION_STEPS + PRODUCTION_STEPS)
     col = {c: i for i, c in enumerate(columns)}
     intruder = int(np.nonzero(data[0, :, col["type"]] == 2)[0][0])
 
