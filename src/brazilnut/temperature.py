@@ -145,3 +145,32 @@ def temperature_profiles(scene: Scene, r, field: str = "linearised"):
         T1 = np.where(elastic, T0, _times_exp(T0, log_T1))
         T2 = np.where(elastic, T0, _times_exp(T0, log_T2))
     return scalar(T1), scalar(T2)
+
+
+def shell_temperature_ratio(scene: Scene, field: str = "linearised", nodes: int = 64):
+    """T1(r) / T2(r) averaged over the shell's volume, r_I < r < r0 (Fig. 1a against 1b).
+
+        <T1/T2>_shell = int_{r_I}^{r0} T1(r)/T2(r) r^{D-1} dr / int_{r_I}^{r0} r^{D-1} dr,
+
+    with T1, T2 of :func:`temperature_profiles` ((Temp12D), (Temp22D) and their 3D
+    forms). It is the model's counterpart of a measured T_shell / T_far: the fluid around
+    the intruder against the same fluid without it. tau = T1(0)/T2(0) is its value at the
+    centre, inside the intruder; the shell average is smaller.
+
+    Gauss-Legendre quadrature with ``nodes`` nodes on [r_I, r0]. T1/T2 - 1 decays away from
+    r_I on the scale 1/lambda_F, so the rule resolves it while lambda_F (r0 - r_I) is at
+    most a few times ``nodes`` (tests/test_shell_ratio.py measures where 64 nodes stop
+    agreeing with a 50-digit quadrature). 1 exactly for e = 1.
+    """
+    check_choice("field", field, FIELDS)
+    if isinstance(nodes, bool) or not isinstance(nodes, (int, np.integer)) or nodes < 2:
+        raise ValueError(f"nodes = {nodes!r} is outside the allowed range: an integer >= 2")
+    x, w = np.polynomial.legendre.leggauss(int(nodes))
+    on_nodes = {f: np.asarray(getattr(scene, f))[..., None] for f in ("e", "nu", "phi", "N", "r0_ratio",
+                                                                     "r_F", "rho", "T0", "g")}
+    s = Scene(D=scene.D, **on_nodes)
+    r_I, r0 = s.r_I, s.r0
+    r = r_I + (r0 - r_I) * (x + 1.0) / 2.0
+    T1, T2 = temperature_profiles(s, r, field)
+    weight = w * r ** (scene.D - 1)
+    return scalar(np.sum(weight * (np.asarray(T1) / np.asarray(T2)), axis=-1) / np.sum(weight, axis=-1))
