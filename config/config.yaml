@@ -170,6 +170,7 @@ evidence:
     alpha_dT_small: 0.1              # beyond this, the first order of Eq. (vol) is off
     sensitivity_phi: [4.0, 8.0, 16.0]  # phi at which the sensitivity summary compares u_s
 
+
 # Methods (README, *Methods*; workflow/rules/methods.smk): the scenes of the speed/accuracy chart and
 # of the stability map. The methods' own settings (tolerances swept, repeats, work caps)
 # are in methods.smk; the scenes are here and checked by the schema like every other.
@@ -257,9 +258,21 @@ dem:
       kn: 4.0e+6
       phi: [4.0]
       seeds: [1, 2, 3, 4, 5]
+    2d_kn10:               # the phi sweep again at ten times the stiffness (doubling and
+      kn: 1.0e+7           #   quadrupling it moved T_far and the rise with no plateau)
+      phi: [1.0, 1.5, 2.0, 3.0, 4.0]
+      seeds: [1, 2, 3, 4, 5]
     3d:                    # only in D = 3 does the model's u_s have consistent units; a small
       D: 3                 #   periodic box (8 x 8 grains, 8 layers: ~290 grains) and phi <= 2,
       width: 8             #   so that the sweep fits in its time (README, "The DEM stage")
+      depth: 8
+      sim_time_s: 4.0
+      phi: [1.0, 1.5, 2.0]
+      seeds: [1, 2, 3]
+    3d_kn10:               # the 3D box again at ten times the stiffness (as 2d_kn10)
+      D: 3
+      kn: 1.0e+7
+      width: 8
       depth: 8
       sim_time_s: 4.0
       phi: [1.0, 1.5, 2.0]
