@@ -55,6 +55,16 @@ if "dem" in config:
 
     OTHER += ["dem_rise", "dem_fields", "dem_cost"]
 
+# The model against the DEM: needs the DEM's committed data and the claims table.
+if "dem_validation" in config:
+    if "dem" not in config or "evidence" not in config:
+        print("Config error: dem_validation needs the blocks dem: and evidence: as well.", file=sys.stderr)
+        sys.exit(1)
+
+    include: "workflow/rules/dem_validation.smk"
+
+    OTHER += ["dem_validation"]
+
 
 localrules:
     paper,

@@ -171,6 +171,18 @@ evidence:
     sensitivity_phi: [4.0, 8.0, 16.0]  # phi at which the sensitivity summary compares u_s
 
 
+# The model against the DEM (README, "The model against the DEM"; workflow/rules/dem_validation.smk):
+# the library at each DEM run's measured scene (T0 = T_far, nu = nu_far, N = grains of the bed,
+# r0 = the shell the DEM measured in) and the claims table's section "Against the DEM". Needs the
+# blocks dem: (the committed data/dem/) and evidence: (the claims table).
+dem_validation:
+  geometries: [2d, 2d_kn10, 2d_walls, 2d_dt_half, 2d_kn_double, 2d_kn_quad, 3d, 3d_kn10]
+  band_sigma: 1.0          # the model's band: T0 and nu at the measured values +- this many errors
+  detection_grain_diameters: 1.0  # "it rose": a climb of one grain diameter within the run
+  phi_max: 20.0            # the model's apparent threshold is searched on 1 <= phi <= phi_max
+  shape_reference_phi: 4.0 # D = 2: u_s(phi) / u_s(phi = 4), model and DEM alike
+  se_criterion: 2.0        # the criteria's tolerance, in combined standard errors
+  fit_chi2_max: 2.0        # "fits well": chi^2 / n over the variant's phi (as evidence.claims)
 # Methods (README, *Methods*; workflow/rules/methods.smk): the scenes of the speed/accuracy chart and
 # of the stability map. The methods' own settings (tolerances swept, repeats, work caps)
 # are in methods.smk; the scenes are here and checked by the schema like every other.

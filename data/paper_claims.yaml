@@ -1,7 +1,8 @@
 # The paper's own claims that figures/claims.md tests, each with the sentence it comes from.
 # Same schema and checks as the facts files (data/README.md, data/schemas/facts.schema.json):
 # every quote is verbatim from shared/paper/trujillo-herrmann-2003.tex (whitespace-insensitive).
-# The ids are the rows of the claims table (workflow/scripts/evidence_claims.py).
+# The ids are the rows of the claims table (workflow/scripts/tabulate_claims.py), its section
+# "Against the DEM" included.
 
 paper:
   citation: "L. Trujillo and H. J. Herrmann, Physica A 330 (2003) 519"
@@ -62,6 +63,24 @@ facts:
     quote: >-
       So, linearizing Eq.(\ref{ec1}) the resulting equation may be written in terms of
       $w\equiv T_g^{1/2}$,
+
+  - id: shell_is_hotter
+    kind: paper_claim
+    statement: "The fluid around the intruder is hotter than the fluid without it (the mechanism's first step)."
+    section: "Sec. VI (Conclusions)"
+    quote: >-
+      So, the region around the intruder its {\it hotter} than the region without intruder.
+
+  - id: shell_is_less_dense
+    kind: paper_claim
+    statement: >-
+      The hotter fluid is less dense, rho (1 - alpha Delta T_g) (the mechanism's second step: the
+      origin of the buoyancy).
+    section: "Sec. IV (Thermal expansion)"
+    quote: >-
+      we can conclude that we also have a change in the {\it effective density}
+      ($\rho = nm_I$) of the granular fluid between case 1 and 2, through the thermal expansion
+      of volume produced by the difference of temperatures
 
   - id: rise_velocity_grows_with_phi
     kind: paper_claim

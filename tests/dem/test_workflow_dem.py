@@ -23,13 +23,16 @@ RUN_COLUMNS = ["run", "geometry", "D", "phi", "seed", "e", "friction", "r_F", "r
                "T_intruder_err", "lammps_version", "input", "wall_s"]
 
 
-def set_dem(tree, change):
-    """Rewrite the dem: block of the copy's config (a --configfile would merge into it)."""
+def set_dem(tree, change, validation=None):
+    """Rewrite the dem: block of the copy's config (a --configfile would merge into it), and
+    the dem_validation: block's geometries (default: those of the new dem: block)."""
     path = tree / "config" / "config.yaml"
     text = path.read_text()
     config = yaml.safe_load(text)
     change(config["dem"])
-    path.write_text(text[: text.index("\ndem:")] + "\n" + yaml.safe_dump({"dem": config["dem"]}, sort_keys=False))
+    config["dem_validation"]["geometries"] = validation or list(config["dem"]["geometries"])
+    blocks = {key: config[key] for key in ("dem", "dem_validation")}
+    path.write_text(text[: text.index("\ndem:")] + "\n" + yaml.safe_dump(blocks, sort_keys=False))
 
 
 def tiny(dem):
@@ -47,7 +50,7 @@ def test_all_never_schedules_an_engine_job_even_with_checkout_file_times(tmp_pat
     jobs = planned_jobs(snakemake(tree, "-n", "--cores", "1", "all"))
     assert jobs, "the dry run planned nothing: the check would pass vacuously"
     assert not ENGINE_RULES & set(jobs), jobs
-    assert {"plot_dem_rise", "plot_dem_fields", "plot_dem_cost"} <= set(jobs)
+    assert {"plot_dem_rise", "plot_dem_fields", "plot_dem_cost", "evaluate_dem_validation", "plot_dem_validation"} <= set(jobs)
     # and the engine is what `dem` would schedule
     assert {"simulate_dem", "measure_dem"} <= set(planned_jobs(snakemake(tree, "-n", "--cores", "1", "dem")))
 
@@ -102,6 +105,26 @@ def test_dem_figures_draw_from_the_published_data(tiny_sweep):
         assert (tree / target).stat().st_size > 0
     cost = pd.read_csv(tree / "figures" / "dem_cost.csv")
     assert set(cost["n_seeds"]) == {2}
+
+
+def test_the_model_against_the_dem_draws_from_the_published_data(tiny_sweep):
+    """One phi only: the figure and the claims section still build (no variant has a phi sweep)."""
+    tree, _ = tiny_sweep
+    targets = [f"figures/dem_validation.{ext}" for ext in ("png", "pdf", "csv")] + ["figures/claims.md"]
+    assert not ENGINE_RULES & set(planned_jobs(snakemake(tree, "-n", "--cores", "1", *targets)))
+    snakemake(tree, "--cores", "2", *targets)
+    table = pd.read_csv(tree / "figures" / "dem_validation.csv")
+    assert sorted(set(table["run"])) == ["2d_phi2_s1", "2d_phi2_s2"] and len(table) == 8
+    assert "## Against the DEM" in (tree / "figures" / "claims.md").read_text()
+
+
+def test_a_validation_variant_the_sweep_lacks_stops_the_workflow_with_one_line(tmp_path):
+    tree = copy_workflow(tmp_path / "wf")
+    set_dem(tree, tiny, validation=["2d", "2d_nope"])
+    done = snakemake(tree, "-n", "--cores", "1", "all", check=False)
+    assert done.returncode != 0
+    lines = [l for l in done.stderr.splitlines() if "Config error" in l]
+    assert lines == ["Config error: dem_validation.geometries: 2d_nope not among dem.geometries (2d)."], done.stderr
 
 
 def test_a_bed_too_small_for_its_phi_stops_the_workflow_with_one_line(tmp_path):

@@ -70,8 +70,19 @@ def test_claims_table_has_every_claim_with_a_verdict(figures, root):
     if not path.exists():
         pytest.skip("claims.md not built")
     text = path.read_text()
-    ids = [f["id"] for f in yaml.safe_load((root / "data" / "paper_claims.yaml").read_text())["facts"]]
-    rows = [line for line in text.splitlines() if line.startswith("| ") and line.split("|")[1].strip().isdigit()]
-    assert len(rows) == len(ids) >= 8
-    assert all("**" in row for row in rows)
+    facts = yaml.safe_load((root / "data" / "paper_claims.yaml").read_text())["facts"]
+    main, _, dem = text.partition("\n## Against the DEM\n")
+
+    def numbered(part):
+        return [line for line in part.splitlines() if line.startswith("| ") and line.split("|")[1].strip().isdigit()]
+
+    rows = numbered(main) + numbered(dem)
+    assert len(numbered(main)) >= 8 and all("**" in row for row in rows)
+    config = yaml.safe_load((root / "config" / "config.yaml").read_text())
+    assert len(numbered(dem)) == (5 if "dem_validation" in config else 0)
+    # every claim of data/paper_claims.yaml is the words of a row, and every row's words are a claim
+    words = [row.split("|")[2] for row in rows]
+    for fact in facts:
+        assert any(" ".join(fact["quote"].split()) in w for w in words), fact["id"]
+    assert all(any(" ".join(f["quote"].split()) in w for f in facts) for w in words)
     assert "IMPOSSIBLE: negative effective density" in text

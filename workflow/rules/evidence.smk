@@ -159,6 +159,9 @@ rule tabulate_claims:
         sensitivity="figures/sensitivity.csv",
         model_error="figures/model_error.csv",
         **EVIDENCE_FILES,
+        # the section "Against the DEM", when the config has the block dem_validation:
+        **({"dem_validation": "figures/dem_validation.csv",
+            "dem_validation_module": "workflow/scripts/common/dem_validation.py"} if "dem_validation" in config else {}),
     output:
         report("figures/claims.md", caption="../report/claims.rst", category="Evidence"),
     params:
@@ -168,6 +171,7 @@ rule tabulate_claims:
                 "phi_c": EVIDENCE["observation_threshold"]["phi_c"],
                 "observation_s": EVIDENCE["observation_threshold"]["duran_observation_s"],
             },
+            "dem_validation": config.get("dem_validation"),
         },
     log:
         "logs/tabulate/claims.log",

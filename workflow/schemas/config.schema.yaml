@@ -16,6 +16,7 @@ properties:
   evidence: {$ref: "#/$defs/evidence"}
   methods: {$ref: "#/$defs/methods"}
   dem: {$ref: "#/$defs/dem"}
+  dem_validation: {$ref: "#/$defs/dem_validation"}
 
 $defs:
   not_nan:
@@ -289,6 +290,32 @@ $defs:
           threshold_tolerance: {type: number, $ref: "#/$defs/positive"}
           alpha_dT_small: {type: number, $ref: "#/$defs/positive"}
           sensitivity_phi: {type: array, minItems: 1, items: {type: number, $ref: "#/$defs/positive"}}
+  # ---- the model against the DEM (workflow/rules/dem_validation.smk) -------------------------------------
+  dem_validation:
+    description: "the model at the DEM runs' measured scenes and the claims against them"
+    type: object
+    additionalProperties: false
+    required: [geometries, band_sigma, detection_grain_diameters, phi_max, shape_reference_phi, se_criterion,
+               fit_chi2_max]
+    properties:
+      geometries:
+        description: "DEM geometries to confront (names of dem.geometries): a non-empty list of names"
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string}
+      band_sigma: {description: "band half-width in errors of T_far and nu_far: 0 <= band_sigma < inf",
+                   type: number, minimum: 0, maximum: 1.7976931348623157e+308}
+      detection_grain_diameters: {description: "detection height in grain diameters: 0 < value < inf",
+                                  type: number, $ref: "#/$defs/positive"}
+      phi_max: {description: "upper end of the threshold search: 1 < phi_max < inf", type: number,
+                exclusiveMinimum: 1, maximum: 1.7976931348623157e+308}
+      shape_reference_phi: {description: "phi of the D = 2 shape normalisation: 0 < phi < inf", type: number,
+                            $ref: "#/$defs/positive"}
+      se_criterion: {description: "criteria's tolerance in combined standard errors: 0 < value < inf",
+                     type: number, $ref: "#/$defs/positive"}
+      fit_chi2_max: {description: "chi^2 / n of 'fits well': 0 < value < inf", type: number,
+                     $ref: "#/$defs/positive"}
   evidence_scene:
     description: "a scene of one value per key (phi aside): all ten Scene keys"
     $ref: "#/$defs/scene"
