@@ -306,3 +306,16 @@ def test_variants_at_one_phi_leave_the_phi_claims_untestable_and_one_seed_leaves
     assert "less dense than the φ = 1 shell: " + tc.NO_SWEEP in one_phi["shell_is_less_dense"]
     one_seed = validation[validation["seed"] == 1]
     assert set(verdicts(one_seed).values()) == {tc.NO_SWEEP}
+
+
+def test_2d_magnitudes_depend_on_the_unit_system_and_3d_ones_do_not(validation):
+    """Why the comparison judges the 2D u_s by its shape only, and makes no 2D threshold
+    verdict: the same bed in SI units (m, kg/m^3, J, m/s^2) gives the 3D u_s in m/s (1/100 of
+    the cm/s number) but a 2D number 100 times larger, so u_s / u_DEM moves by 10^4 in 2D."""
+    for D, factor in ((3, 1e-2), (2, 1e2)):
+        row = validation[(validation["D"] == D) & (validation["field"] == "exact")
+                         & (validation["expansion"] == "corrected")].iloc[0]
+        si = scene(row, r_F=row["r_F"] * 1e-2, rho=row["rho"] * 1e3, T0=row["T0"] * 1e-7, g=row["g"] * 1e-2)
+        u_si = float(bn.settling_velocity(si, "exact", "corrected"))
+        assert u_si == pytest.approx(factor * float(row["u_s_model"]), rel=1e-12), D
+        assert float(bn.temperature_ratio(si, "exact")) == pytest.approx(float(row["tau_model"]), rel=1e-13)
