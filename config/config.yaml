@@ -176,7 +176,7 @@ evidence:
 # r0 = the shell the DEM measured in) and the claims table's section "Against the DEM". Needs the
 # blocks dem: (the committed data/dem/) and evidence: (the claims table).
 dem_validation:
-  geometries: [2d, 2d_kn10, 2d_walls, 2d_dt_half, 2d_kn_double, 2d_kn_quad, 3d, 3d_kn10]
+  geometries: [2d, 2d_kn10, 2d_walls, 2d_dt_half, 2d_kn_double, 2d_kn_quad, 2d_kn30, 3d, 3d_kn10]
   band_sigma: 1.0          # the model's band: T0 and nu at the measured values +- this many errors
   detection_grain_diameters: 1.0  # "it rose": a climb of one grain diameter within the run
   phi_max: 20.0            # the model's apparent threshold is searched on 1 <= phi <= phi_max
@@ -268,6 +268,10 @@ dem:
       seeds: [1, 2, 3, 4, 5]
     2d_kn_quad:            # convergence: four times the stiffness (doubling it failed the test)
       kn: 4.0e+6
+      phi: [4.0]
+      seeds: [1, 2, 3, 4, 5]
+    2d_kn30:               # convergence: thirty times the stiffness (T_far still fell at 1e7)
+      kn: 3.0e+7
       phi: [4.0]
       seeds: [1, 2, 3, 4, 5]
     2d_kn10:               # the phi sweep again at ten times the stiffness (doubling and
