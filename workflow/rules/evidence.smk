@@ -159,9 +159,9 @@ rule tabulate_claims:
         sensitivity="figures/sensitivity.csv",
         model_error="figures/model_error.csv",
         **EVIDENCE_FILES,
+        dem_validation_module="workflow/scripts/common/dem_validation.py",
         # the section "Against the DEM", when the config has the block dem_validation:
-        **({"dem_validation": "figures/dem_validation.csv",
-            "dem_validation_module": "workflow/scripts/common/dem_validation.py"} if "dem_validation" in config else {}),
+        **({"dem_validation": "figures/dem_validation.csv"} if "dem_validation" in config else {}),
     output:
         report("figures/claims.md", caption="../report/claims.rst", category="Evidence"),
     params:

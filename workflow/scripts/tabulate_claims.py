@@ -21,6 +21,7 @@ from brazilnut import (EXPANSION_FORMS, FIELDS, SCENE_KEYS, Scene, expansion_C, 
                        settling_velocity, temperature_difference, temperature_ratio)
 from brazilnut.motion import density_contrast
 from brazilnut.temperature import decay_rates
+from common.dem_validation import shape, shape_chi2, summary
 
 
 SUPPORTED, CONTRADICTED, UNTESTABLE = "supported", "contradicted", "not testable here"
@@ -512,6 +513,11 @@ def _rows(m, column):
     return m[column].to_numpy(float), m[f"{column}_sem"].to_numpy(float)
 
 
+def _pairs(points):
+    """'2d φ = 4, 3d φ = 1.5' for (variant, phi) points."""
+    return ", ".join(f"{g} φ = {fmt(p, 3)}" for g, p in points) or "none"
+
+
 def claim_dem_shell_hotter(means, k):
     dem, model, hot, cold, null_fails, agree, resolved = [], [], [], [], [], [], []
     for g in _variants(means):
@@ -535,11 +541,10 @@ def claim_dem_shell_hotter(means, k):
         model.append(line)
     if not hot:
         return dem_claim("shell_is_hotter", "", [], [], NO_SWEEP)
-    pairs = lambda ps: ", ".join(f"{g} φ = {fmt(p, 3)}" for g, p in ps) or "none"  # noqa: E731
-    verdict = (f"hotter: {_where_verdict(hot, 'hotter')}" + (f"; colder at {pairs(cold)}" if cold else "")
-               + (f"; the φ = 1 null fails at {pairs(null_fails)}" if null_fails else "; the φ = 1 null holds")
+    verdict = (f"hotter: {_where_verdict(hot, 'hotter')}" + (f"; colder at {_pairs(cold)}" if cold else "")
+               + (f"; the φ = 1 null fails at {_pairs(null_fails)}" if null_fails else "; the φ = 1 null holds")
                + f"; by the model's amount: {_where_verdict(agree, 'within the model')} (the DEM's errors tell the "
-               f"model's excess from none only at {pairs(resolved)})")
+               f"model's excess from none only at {_pairs(resolved)})")
     return dem_claim("shell_is_hotter",
                      f"every variant with seeds (φ > 1): hotter if T_shell/T_far − 1 > {fmt(k)} SE, colder if below −{fmt(k)} "
                      f"SE; at φ = 1, a bed grain, |T_shell/T_far − 1| ≤ {fmt(k)} SE (the null). By the model's amount: the "
@@ -619,8 +624,6 @@ def _runs(validation, geometry, field=DEM_FIELD, expansion="corrected"):
 
 
 def claim_dem_fit(means, validation, chi2_max, reference_phi):
-    from common.dem_validation import shape, shape_chi2
-
     dem, model, verdicts = [], [], {}
     for g in _sweeps(means):
         m = _variant(means, g)
@@ -740,7 +743,7 @@ def dem_magnitude_lines(means, paper_T0):
 
 def build_dem(validation, block, paper_T0):
     """The section's rows and the lines on magnitudes, from the validation table and dem_validation's block."""
-    means = dem_means(validation)
+    means = summary(validation)
     k = float(block["se_criterion"])
     rows = [claim_dem_shell_hotter(means, k), claim_dem_less_dense(means, k), claim_dem_rise_grows(means, k),
             claim_dem_fit(means, validation, float(block["fit_chi2_max"]), float(block["shape_reference_phi"])),
