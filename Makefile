@@ -10,13 +10,19 @@ BIN := $(VENV)/bin
 # Newer than the lock and pyproject.toml while .venv is up to date: nothing to reinstall.
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lock dem check-figures update-figures
+.PHONY: all test lock dem dem-scene check-figures update-figures
 all: $(STAMP)
 	$(BIN)/snakemake --cores all
 
 # The DEM sweep (LAMMPS, tens of minutes): reruns only the runs it lacks, publishes data/dem/.
 dem: $(STAMP)
 	$(BIN)/snakemake --cores all --keep-going dem
+
+# The paper's scene in the DEM (LAMMPS, hours): stage by stage, each published into
+# data/dem/scene/ when done; reruns only the runs it lacks (resumes where it stopped).
+dem-scene: $(STAMP)
+	for stage in 1 2 3; do \
+	  $(BIN)/snakemake --cores all --keep-going results/dem_scene/published_stage$$stage || exit 1; done
 
 test: $(STAMP)
 	$(BIN)/python -m pytest tests -q

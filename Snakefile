@@ -55,6 +55,12 @@ if "dem" in config:
 
     OTHER += ["dem_rise", "dem_fields", "dem_cost"]
 
+# The paper's own scene in the DEM, enabled by its block `dem_scene:`. `snakemake dem_scene`
+# runs LAMMPS and publishes into data/dem/scene/; `all` only draws the committed data there.
+if "dem_scene" in config:
+
+    include: "workflow/rules/dem_scene.smk"
+
 # The model against the DEM: needs the DEM's committed data and the claims table.
 if "dem_validation" in config:
     if "dem" not in config or "evidence" not in config:

@@ -301,3 +301,52 @@ dem:
   analysis:
     transient_s: 0.2       # measured from here on (two periods of start-up)
     r0_ratio: 2.0          # r0 = 2 r_I, the paper's: far = beyond r0, shell = r_I < r < r0
+
+# The paper's own scene (Fig. 1) in the DEM (docs/dem-scene.md; workflow/rules/dem_scene.smk):
+# a periodic box with no gravity, no wall, no drive; the grains beyond r0 of its centre in a
+# Langevin bath at T_set, inside r0 only collisions. Each point runs case 1 (the intruder at
+# the centre) and case 2 (no intruder, its hole filled at the same nu) for every seed.
+# `make dem-scene` runs what is missing (hours: stage by stage, resumable) and publishes
+# data/dem/scene/; `all` only draws the committed data.
+dem_scene:
+  engine:
+    ranks: 1               # MPI ranks per run
+  defaults:                # every key of a box (src/brazilnut/dem/gas.py, GasBox)
+    kn: 1.0e+7             # dyn/cm: a contact overlaps ~1 % of d at the bath's thermal speed
+    friction: 0.0          # smooth grains, the kinetic theory's (a variant tries 0.5)
+    r_F: 0.1               # cm (the Fig. 3 caption's)
+    rho: 2.7               # g/cm^3, aluminium
+    T_set_erg: 100.0       # erg: thermal speed sqrt(T/m_F) = 94 cm/s; T(r)/T0 does not depend on it
+    thermostat_damp_s: 0.002  # s: Langevin velocity relaxation, ~7 mean free times at T_set
+    margin: 3.0            # grain diameters from r0 to the nearest box face
+    box_d: null            # null: the smallest box with the margin, 2 (r0 + margin d)
+    r0_ratio: null         # null: the paper's r0 = 2 r_I (4 r_I at phi = 1, whose 2 r_I is contact)
+    dt_fraction: 0.05      # dt = 0.05 binary contact times
+    melt_s: 0.05           # s of elastic melt of the initial lattice, every grain in the bath
+    sim_time_s: 1.3        # s of the inelastic scene after the melt
+    measured_from_s: 0.3   # s since the first step (the shell is steady by 0.1 s: relaxation.csv)
+    frame_every_s: 0.004   # s between frames (~10 collision times: nearly independent)
+  seeds: [1, 2, 3]
+  analysis:
+    blocks: 10             # contiguous blocks of frames for a run's own standard errors
+    relaxation_window_s: 0.05  # T_shell / T_r0 in windows of this length, from the melt on
+  points:                  # stage: the sweep runs stage 1 first (nulls and the default point)
+    3d_fig5_core: {D: 3, nu: 0.25, e: 0.85, phi: [1.0, 4.0], stage: 1}   # Fig. 5's nu and e
+    3d_elastic_core: {D: 3, nu: 0.25, e: 1.0, phi: [4.0], stage: 1}      # the null: e = 1
+    2d_fig3: {D: 2, nu: 0.34, e: 0.83, phi: [2.0, 4.0, 8.0], stage: 1}  # Fig. 3's, in 2D
+    2d_elastic: {D: 2, nu: 0.34, e: 1.0, phi: [4.0], stage: 1}
+    3d_fig5: {D: 3, nu: 0.25, e: 0.85, phi: [2.0, 3.0, 6.0], stage: 2}
+    3d_elastic: {D: 3, nu: 0.25, e: 1.0, phi: [2.0], stage: 2}
+    3d_restitution: {D: 3, nu: 0.25, e: [0.5, 0.83, 0.95, 0.99], phi: [4.0], stage: 2}
+    3d_fig3: {D: 3, nu: 0.34, e: 0.83, phi: [2.0, 4.0], stage: 2}       # Fig. 3's nu and e
+    3d_fig5_large: {D: 3, nu: 0.25, e: 0.85, phi: [8.0], stage: 3}      # ~5000 grains
+    3d_elastic_large: {D: 3, nu: 0.25, e: 1.0, phi: [8.0], stage: 3}
+  variants_at: {D: 3, phi: 4.0, e: 0.85, nu: 0.25}   # the convergence study's point
+  variants:                # each changes one key; each within 2 combined SE of the default?
+    held: {stage: 2}       # the intruder not integrated (shares the default's case 2)
+    bath_slow: {thermostat_damp_s: 0.004, stage: 2}
+    bath_fast: {thermostat_damp_s: 0.001, stage: 2}
+    dt_half: {dt_fraction: 0.025, stage: 2}
+    friction: {friction: 0.5, stage: 2}
+    kn10: {kn: 1.0e+8, stage: 3}
+    margin2: {margin: 6.0, stage: 3}

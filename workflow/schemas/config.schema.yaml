@@ -17,6 +17,7 @@ properties:
   methods: {$ref: "#/$defs/methods"}
   dem: {$ref: "#/$defs/dem"}
   dem_validation: {$ref: "#/$defs/dem_validation"}
+  dem_scene: {$ref: "#/$defs/dem_scene"}
 
 $defs:
   not_nan:
@@ -487,3 +488,72 @@ $defs:
         properties:
           transient_s: {description: "start of the measured part [s]: 0 <= t < inf", type: number, minimum: 0, maximum: 1.0e+300}
           r0_ratio: {description: "r0 / r_I of the shell and far regions: 1 < r0_ratio < inf", type: number, exclusiveMinimum: 1, maximum: 1.0e+300}
+  # ---- the paper's scene in the DEM (workflow/rules/dem_scene.smk) -------------------------------------
+  # The keys' ranges are GasBox's (src/brazilnut/dem/gas.py), which checks every run at parse time.
+  dem_scene:
+    description: "the paper's scene in the DEM: engine, default box, seeds, analysis, points, variants"
+    type: object
+    additionalProperties: false
+    required: [engine, defaults, seeds, analysis, points, variants_at, variants]
+    properties:
+      engine:
+        type: object
+        additionalProperties: false
+        required: [ranks]
+        properties:
+          ranks: {description: "MPI ranks per run: an integer >= 1", type: integer, minimum: 1}
+      defaults:
+        type: object
+        additionalProperties: false
+        required: [kn, friction, r_F, rho, T_set_erg, thermostat_damp_s, margin, box_d, r0_ratio, dt_fraction,
+                   melt_s, sim_time_s, measured_from_s, frame_every_s]
+        properties:
+          kn: {type: number}
+          friction: {type: number}
+          r_F: {type: number}
+          rho: {type: number}
+          T_set_erg: {type: number}
+          thermostat_damp_s: {type: number}
+          margin: {type: number}
+          box_d: {type: [number, "null"]}
+          r0_ratio: {type: [number, "null"]}
+          dt_fraction: {type: number}
+          melt_s: {type: number}
+          sim_time_s: {type: number}
+          measured_from_s: {type: number}
+          frame_every_s: {type: number}
+      seeds: {description: "seeds: a non-empty list of distinct positive integers", type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
+      analysis:
+        type: object
+        additionalProperties: false
+        required: [blocks, relaxation_window_s]
+        properties:
+          blocks: {description: "blocks of frames per run: an integer >= 2", type: integer, minimum: 2}
+          relaxation_window_s: {type: number, exclusiveMinimum: 0}
+      points:
+        description: "named groups of points: D, nu, e (a number or a list), phi (a list), stage"
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [D, nu, e, phi]
+          properties:
+            D: {enum: [2, 3]}
+            nu: {type: number}
+            e: {type: [number, array]}
+            phi: {type: array, minItems: 1, items: {type: number}}
+            stage: {type: integer, minimum: 1}
+      variants_at:
+        type: object
+        additionalProperties: false
+        required: [D, phi, e, nu]
+        properties:
+          D: {enum: [2, 3]}
+          phi: {type: number}
+          e: {type: number}
+          nu: {type: number}
+      variants:
+        description: "named variants at variants_at: each changes keys of defaults (held: the intruder not integrated)"
+        type: object
+        additionalProperties: {type: object}

@@ -116,3 +116,30 @@ def thermo_table(log_text: str) -> list[dict]:
             header = None
     return rows
 
+
+
+def iter_dump(path: Path, columns: tuple[str, ...]):
+    """Frames of a ``dump custom`` file one at a time, sorted by id: (timestep, data (n, len(columns))).
+
+    Holds one frame in memory however long the file (a large box writes millions of rows).
+    """
+    with open(path) as f:
+        while True:
+            line = f.readline()
+            if not line:
+                return
+            if line != "ITEM: TIMESTEP\n":
+                raise ValueError(f"{path}: expected 'ITEM: TIMESTEP', found {line.strip()!r}")
+            step = int(f.readline())
+            f.readline()
+            count = int(f.readline())
+            for _ in range(4):
+                f.readline()
+            header = f.readline().split()[2:]
+            if tuple(header) != tuple(columns):
+                raise ValueError(f"{path}: columns {header}, expected {list(columns)}")
+            body = [f.readline() for _ in range(count)]
+            data = np.array(" ".join(body).split(), dtype=float)
+            if data.size != count * len(columns):
+                raise ValueError(f"{path}: truncated frame at step {step} (the run was interrupted?)")
+            yield step, data.reshape(count, len(columns))

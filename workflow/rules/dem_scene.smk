@@ -1,0 +1,155 @@
+# The paper's scene in the DEM (config block `dem_scene:`): one LAMMPS job per run, a
+# periodic box held at T_set beyond r0, with (case 1) and without (case 2) the intruder.
+# `snakemake dem_scene` (make dem-scene) runs what is missing and publishes into
+# data/dem/scene/; the figure dem_scene reads only data/dem/scene/, so `all` never runs the
+# engine. See docs/dem-scene.md.
+
+sys.path.insert(0, str(Path(workflow.basedir, "workflow/scripts")))
+from common.dem_scene_data import sweep as scene_sweep  # noqa: E402
+
+SCENE = config["dem_scene"]
+SCENE_RUNS = scene_sweep(SCENE)
+
+
+def _check_boxes():
+    """Every box of the sweep, built once at parse time: a box LAMMPS cannot be asked for
+    (r0 + margin beyond half the box, a nu the packing cannot reach, e outside (0, 1],
+    phi < 1, a bath coupling longer than the run) stops here with one line naming the key."""
+    from brazilnut.dem.gas import GasBox
+
+    for run, spec in SCENE_RUNS.items():
+        try:
+            GasBox(**spec["box"])
+        except ValueError as error:
+            print(f"Config error: dem_scene (run {run}): {error}.", file=sys.stderr)
+            sys.exit(1)
+
+
+_check_boxes()
+_SCENE_SOURCES = Path(LIBRARY[0]).parent / "dem"
+# What a run's engine job depends on (its box, input script and the frame reduction), and what
+# its measurement depends on besides: editing the analysis re-measures, never re-simulates.
+SCENE_ENGINE = [str(_SCENE_SOURCES / n) for n in ("__init__.py", "gas.py", "gas_input.py", "analysis.py",
+                                                  "radial.py")] + ["workflow/scripts/common/lammps.py"]
+SCENE_ANALYSIS = [str(_SCENE_SOURCES / "gas_analysis.py"), "workflow/scripts/common/dem_scene_data.py"]
+
+
+def scene_runs(stage=None):
+    """Runs of the sweep (of one stage, or all), in the config's order."""
+    return [r for r, spec in SCENE_RUNS.items() if stage is None or spec["stage"] <= int(stage)]
+
+
+wildcard_constraints:
+    scene_run="|".join(map(re.escape, SCENE_RUNS)) or "(?!)",
+
+
+rule simulate_dem_scene:
+    """LAMMPS on one box; its dump reduced frame by frame to radial sums, then deleted."""
+    input:
+        SCENE_ENGINE,
+    output:
+        sums="results/dem_scene/sums/{scene_run}.npz",
+        start="results/dem_scene/starts/{scene_run}.start.csv",
+        input="results/dem_scene/inputs/in.{scene_run}",
+        facts="results/dem_scene/facts/{scene_run}.json",
+    params:
+        box=lambda w: SCENE_RUNS[w.scene_run]["box"],
+    threads: SCENE["engine"]["ranks"]
+    resources:
+        mem_mb=2000,
+    log:
+        "logs/dem_scene/simulate/{scene_run}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/simulate_dem_scene.py"
+
+
+rule measure_dem_scene:
+    """What the run measured: summary row, T(r) and nu(r), the relaxation."""
+    input:
+        SCENE_ANALYSIS,
+        sums="results/dem_scene/sums/{scene_run}.npz",
+        facts="results/dem_scene/facts/{scene_run}.json",
+    output:
+        summary="results/dem_scene/summaries/{scene_run}.csv",
+        profile="results/dem_scene/profiles/{scene_run}.csv",
+        relaxation="results/dem_scene/relaxation/{scene_run}.csv",
+    params:
+        box=lambda w: SCENE_RUNS[w.scene_run]["box"],
+        point=lambda w: SCENE_RUNS[w.scene_run]["point"],
+        analysis=SCENE["analysis"],
+    log:
+        "logs/dem_scene/measure/{scene_run}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/measure_dem_scene.py"
+
+
+rule collect_dem_scene:
+    """Every run's summary, profile and relaxation, one table each."""
+    input:
+        runs=lambda w: expand("results/dem_scene/summaries/{r}.csv", r=scene_runs(w.stage)),
+        profiles=lambda w: expand("results/dem_scene/profiles/{r}.csv", r=scene_runs(w.stage)),
+        relaxation=lambda w: expand("results/dem_scene/relaxation/{r}.csv", r=scene_runs(w.stage)),
+        common=SCENE_ANALYSIS,
+    output:
+        runs="results/dem_scene/stage{stage}/runs.csv",
+        profiles="results/dem_scene/stage{stage}/profiles.csv",
+        relaxation="results/dem_scene/stage{stage}/relaxation.csv",
+    wildcard_constraints:
+        stage=r"\d+",
+    log:
+        "logs/dem_scene/collect{stage}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/collect_dem_scene.py"
+
+
+def _publish_inputs(stage):
+    runs = scene_runs(stage)
+    return dict(
+        runs=f"results/dem_scene/stage{stage}/runs.csv",
+        profiles=f"results/dem_scene/stage{stage}/profiles.csv",
+        relaxation=f"results/dem_scene/stage{stage}/relaxation.csv",
+        inputs=expand("results/dem_scene/inputs/in.{r}", r=runs),
+        starts=expand("results/dem_scene/starts/{r}.start.csv", r=runs),
+        common=SCENE_ANALYSIS,
+    )
+
+
+rule dem_scene:
+    """Run the whole sweep and publish it into data/dem/scene/."""
+    input:
+        **_publish_inputs(max(spec["stage"] for spec in SCENE_RUNS.values())),
+    log:
+        "logs/dem_scene/publish.log",
+    conda:
+        ENV
+    script:
+        "../scripts/publish_dem_scene.py"
+
+
+rule dem_scene_stage:
+    """Run the sweep's stages up to {stage} and publish them (the sweep is long: its first
+    stages, the nulls and the default point, can be published before the rest has run)."""
+    input:
+        unpack(lambda w: _publish_inputs(int(w.stage))),
+    output:
+        touch("results/dem_scene/published_stage{stage}"),
+    wildcard_constraints:
+        stage=r"\d+",
+    log:
+        "logs/dem_scene/publish{stage}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/publish_dem_scene.py"
+
+
+localrules:
+    collect_dem_scene,
+    dem_scene,
+    dem_scene_stage,
