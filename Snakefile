@@ -61,6 +61,9 @@ if "dem_scene" in config:
 
     include: "workflow/rules/dem_scene.smk"
 
+    OTHER += ["dem_scene"]
+    EXTRA += ["figures/dem_scene_summary.md"]
+
 # The model against the DEM: needs the DEM's committed data and the claims table.
 if "dem_validation" in config:
     if "dem" not in config or "evidence" not in config:

@@ -318,6 +318,7 @@ dem_scene:
     rho: 2.7               # g/cm^3, aluminium
     T_set_erg: 100.0       # erg: thermal speed sqrt(T/m_F) = 94 cm/s; T(r)/T0 does not depend on it
     thermostat_damp_s: 0.002  # s: Langevin velocity relaxation, ~7 mean free times at T_set
+    thermostat_zero: false # LAMMPS's `zero yes` freezes the box's centre of mass (variant bath_zero_2d)
     margin: 3.0            # grain diameters from r0 to the nearest box face
     box_d: null            # null: the smallest box with the margin, 2 (r0 + margin d)
     r0_ratio: null         # null: the paper's r0 = 2 r_I (4 r_I at phi = 1, whose 2 r_I is contact)
@@ -330,6 +331,7 @@ dem_scene:
   analysis:
     blocks: 10             # contiguous blocks of frames for a run's own standard errors
     relaxation_window_s: 0.05  # T_shell / T_r0 in windows of this length, from the melt on
+    se_criterion: 2.0      # the claims' tolerance, in combined standard errors
   points:                  # stage: the sweep runs stage 1 first (nulls and the default point)
     3d_fig5_core: {D: 3, nu: 0.25, e: 0.85, phi: [1.0, 4.0], stage: 1}   # Fig. 5's nu and e
     3d_elastic_core: {D: 3, nu: 0.25, e: 1.0, phi: [4.0], stage: 1}      # the null: e = 1
@@ -343,6 +345,10 @@ dem_scene:
     3d_elastic_large: {D: 3, nu: 0.25, e: 1.0, phi: [8.0], stage: 3}
   variants_at: {D: 3, phi: 4.0, e: 0.85, nu: 0.25}   # the convergence study's point
   variants:                # each changes one key; each within 2 combined SE of the default?
+    bath_zero_2d:          # the bath's noise summed to zero: the 2D intruder (45 % of the box's
+      thermostat_zero: true  #   mass) loses its share of the frozen centre-of-mass motion
+      at: {D: 2, phi: 4.0, e: 1.0, nu: 0.34}
+      stage: 1
     held: {stage: 2}       # the intruder not integrated (shares the default's case 2)
     bath_slow: {thermostat_damp_s: 0.004, stage: 2}
     bath_fast: {thermostat_damp_s: 0.001, stage: 2}

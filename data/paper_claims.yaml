@@ -71,6 +71,15 @@ facts:
     quote: >-
       So, the region around the intruder its {\it hotter} than the region without intruder.
 
+  - id: lambda_F_definition
+    kind: paper_claim
+    statement: >-
+      The temperature without the intruder decays inward on the scale 1/lambda_F, with
+      lambda_F^2 = xi_F / (2 kappa0) from the Enskog dissipation (gammaF) and conductivity (App. A).
+    section: "Sec. III (Local temperature difference)"
+    quote: >-
+      where, $\lambda_{I}^{2}\equiv\xi_I/2\kappa_0$ and $\lambda_{F}^{2}\equiv\xi_F/2\kappa_0$.
+
   - id: shell_is_less_dense
     kind: paper_claim
     statement: >-

@@ -92,3 +92,51 @@ def test_bad_node_count_is_refused(nodes):
 def test_bad_field_is_refused():
     with pytest.raises(ValueError, match="field = 'exactly'"):
         bn.shell_temperature_ratio(bn.Scene(D=2, e=0.85, nu=0.7, phi=2.0), "exactly")
+
+
+def reference_means(kw, field, r_inner):
+    """<T1>, <T2> over r_inner < r < r0 at 50 digits (the volume averages a DEM shell measures)."""
+    R = mpref.Ref(**kw)
+    with mp.workdps(mpref.DPS):
+        D, r0 = kw["D"], R.r0
+        lo = mp.mpf(r_inner)
+        norm = (r0**D - lo**D) / D
+        T1 = mp.quad(lambda r: R.T1(r, field) * r ** (D - 1), [lo, r0], method="gauss-legendre") / norm
+        T2 = mp.quad(lambda r: R.T2(r, field) * r ** (D - 1), [lo, r0], method="gauss-legendre") / norm
+        return T1, T2
+
+
+#: The DEM scene's own points: Fig. 5's nu and e in 3D, Fig. 3's in 2D, phi = 1 (r0 = 4 r_I)
+SCENE_POINTS = {
+    "scene_3d_phi4": dict(D=3, e=0.85, nu=0.28, phi=4.0, N=1294.0, T0=90.0, g=100.0),
+    "scene_3d_phi1": dict(D=3, e=0.85, nu=0.27, phi=1.0, N=477.0, r0_ratio=4.0, T0=90.0, g=100.0),
+    "scene_2d_phi8": dict(D=2, e=0.83, nu=0.36, phi=8.0, N=210.0, T0=90.0, g=100.0),
+    "fig3_2d": dict(D=2, e=0.83, nu=0.34, phi=4.0),
+}
+
+
+@pytest.mark.parametrize("name", SCENE_POINTS)
+@pytest.mark.parametrize("field", bn.FIELDS)
+def test_shell_mean_temperatures_match_50_digit_quadrature(name, field):
+    kw = SCENE_POINTS[name]
+    s = bn.Scene(**kw)
+    r_inner = float(s.r_I + s.r_F)
+    T1, T2 = bn.shell_mean_temperatures(s, field)
+    ref1, ref2 = reference_means(kw, field, r_inner)
+    mpref.assert_matches(T1, ref1, 1e-13, what=f"<T1> {name} {field}")
+    mpref.assert_matches(T2, ref2, 1e-13, what=f"<T2> {name} {field}")
+
+
+def test_shell_means_are_T0_for_elastic_grains_and_ordered_otherwise():
+    s = bn.Scene(D=3, e=np.array([1.0, 0.85]), nu=0.28, phi=4.0, N=1294.0, T0=90.0)
+    T1, T2 = bn.shell_mean_temperatures(s, "exact")
+    assert T1[0] == 90.0 and T2[0] == 90.0
+    assert T2[1] < T1[1] < 90.0  # both cooled below the boundary's T0; the intruder's shell less so
+
+
+def test_shell_means_refuse_an_inner_radius_outside_the_shell():
+    s = bn.Scene(D=3, e=0.85, nu=0.28, phi=4.0)
+    with pytest.raises(ValueError, match="r_inner"):
+        bn.shell_mean_temperatures(s, "exact", r_inner=float(s.r0))
+    with pytest.raises(ValueError, match="r_inner"):
+        bn.shell_mean_temperatures(s, "exact", r_inner=0.5 * float(s.r_I))

@@ -12,7 +12,7 @@ from .expansion import EXPANSION_FORMS, expansion_C
 from .methods import METHODS, temperature_difference, temperature_profiles, temperature_ratio
 from .motion import height, rise_velocity, settling_velocity
 from .scene import SCENE_KEYS, Scene
-from .temperature import FIELDS, shell_temperature_ratio
+from .temperature import FIELDS, shell_mean_temperatures, shell_temperature_ratio
 
 __all__ = [
     "Scene",
@@ -24,6 +24,7 @@ __all__ = [
     "temperature_difference",
     "temperature_profiles",
     "shell_temperature_ratio",
+    "shell_mean_temperatures",
     "expansion_C",
     "settling_velocity",
     "rise_velocity",

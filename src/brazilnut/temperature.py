@@ -174,3 +174,41 @@ def shell_temperature_ratio(scene: Scene, field: str = "linearised", nodes: int 
     T1, T2 = temperature_profiles(s, r, field)
     weight = w * r ** (scene.D - 1)
     return scalar(np.sum(weight * (np.asarray(T1) / np.asarray(T2)), axis=-1) / np.sum(weight, axis=-1))
+
+
+def shell_mean_temperatures(scene: Scene, field: str = "linearised", r_inner=None, nodes: int = 64):
+    """(<T1>, <T2>) [erg]: T1(r) and T2(r) each averaged over the shell's volume r_inner < r < r0,
+
+        <T>_shell = int_{r_inner}^{r0} T(r) r^{D-1} dr / int_{r_inner}^{r0} r^{D-1} dr,
+
+    with the profiles of :func:`temperature_profiles` ((Temp12D), (Temp22D) and their 3D
+    forms). ``r_inner`` defaults to r_I + r_F, the nearest a grain's centre comes to the
+    intruder's: the range a measurement of the grains' temperature around the intruder
+    covers, so that <T1>/<T2> is the counterpart of a measured ratio of shell temperatures
+    (a statistic other than :func:`shell_temperature_ratio`'s <T1/T2> over r_I < r < r0).
+    ``r_inner`` broadcasts against the scene; r_I <= r_inner < r0.
+
+    Gauss-Legendre quadrature with ``nodes`` nodes on [r_inner, r0], resolved while
+    lambda_F (r0 - r_inner) is at most a few times ``nodes``, as for shell_temperature_ratio.
+    Both equal T0 for e = 1.
+    """
+    check_choice("field", field, FIELDS)
+    if isinstance(nodes, bool) or not isinstance(nodes, (int, np.integer)) or nodes < 2:
+        raise ValueError(f"nodes = {nodes!r} is outside the allowed range: an integer >= 2")
+    lo = scene.r_I + scene.r_F if r_inner is None else np.asarray(r_inner, dtype=float)
+    bad = ~(np.isfinite(lo) & (lo >= scene.r_I) & (lo < scene.r0))
+    if np.any(bad):
+        first = float(np.broadcast_to(lo, np.shape(bad))[bad].flat[0]) if np.ndim(bad) else float(lo)
+        raise ValueError(f"r_inner = {first!r} is outside the allowed range r_I <= r_inner < r0 (cm)")
+    x, w = np.polynomial.legendre.leggauss(int(nodes))
+    shape = np.broadcast_shapes(scene.shape, np.shape(lo))
+    on_nodes = {f: np.broadcast_to(np.asarray(getattr(scene, f)), shape)[..., None]
+                for f in ("e", "nu", "phi", "N", "r0_ratio", "r_F", "rho", "T0", "g")}
+    s = Scene(D=scene.D, **on_nodes)
+    lo = np.broadcast_to(lo, shape)[..., None]
+    r = lo + (s.r0 - lo) * (x + 1.0) / 2.0
+    T1, T2 = temperature_profiles(s, r, field)
+    weight = w * r ** (scene.D - 1)
+    norm = np.sum(weight, axis=-1)
+    return (scalar(np.sum(weight * np.asarray(T1), axis=-1) / norm),
+            scalar(np.sum(weight * np.asarray(T2), axis=-1) / norm))

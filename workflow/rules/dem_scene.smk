@@ -153,3 +153,68 @@ localrules:
     collect_dem_scene,
     dem_scene,
     dem_scene_stage,
+
+
+# ---- the model against the scene: committed data only (so `all` never runs the engine) ----
+SCENE_DATA = "data/dem/scene"
+SCENE_MODULE = "workflow/scripts/common/dem_scene.py"  # point table, model at the points, lambda fit
+
+
+rule evaluate_dem_scene:
+    """The model at each point's measured scene: shell ratio, alpha Delta T, lambda_F, profiles."""
+    input:
+        LIBRARY,
+        runs=f"{SCENE_DATA}/runs.csv",
+        profiles=f"{SCENE_DATA}/profiles.csv",
+        tables=TABLES,
+        module=SCENE_MODULE,
+        data="workflow/scripts/common/dem_scene_data.py",
+    output:
+        table="results/dem_scene.csv",
+        profiles="results/dem_scene_profiles.csv",
+    log:
+        "logs/evaluate/dem_scene.log",
+    conda:
+        ENV
+    script:
+        "../scripts/evaluate_dem_scene.py"
+
+
+rule plot_dem_scene:
+    input:
+        data="results/dem_scene.csv",
+        model_profiles="results/dem_scene_profiles.csv",
+        runs=f"{SCENE_DATA}/runs.csv",
+        profiles=f"{SCENE_DATA}/profiles.csv",
+        relaxation=f"{SCENE_DATA}/relaxation.csv",
+        style=STYLE,
+        tables=TABLES,
+        plotting=PLOTTING,
+    output:
+        png=report("figures/dem_scene.png", caption="../report/dem_scene.rst", category="DEM"),
+        pdf="figures/dem_scene.pdf",
+        csv=report("figures/dem_scene.csv", caption="../report/data.rst", category="Plotted data"),
+    params:
+        se=SCENE["analysis"]["se_criterion"],
+    log:
+        "logs/plot/dem_scene.log",
+    conda:
+        ENV
+    script:
+        "../scripts/plot_dem_scene.py"
+
+
+rule tabulate_dem_scene:
+    """figures/dem_scene_summary.md: the tables docs/dem-scene.md shows, from the CSVs."""
+    input:
+        data="figures/dem_scene.csv",
+        runs=f"{SCENE_DATA}/runs.csv",
+        tables=TABLES,
+    output:
+        "figures/dem_scene_summary.md",
+    log:
+        "logs/tabulate/dem_scene.log",
+    conda:
+        ENV
+    script:
+        "../scripts/tabulate_dem_scene.py"

@@ -162,6 +162,9 @@ rule tabulate_claims:
         dem_validation_module="workflow/scripts/common/dem_validation.py",
         # the section "Against the DEM", when the config has the block dem_validation:
         **({"dem_validation": "figures/dem_validation.csv"} if "dem_validation" in config else {}),
+        # the section "The paper's scene in the DEM", when the config has the block dem_scene:
+        dem_scene_module="workflow/scripts/common/claims_dem_scene.py",
+        **({"dem_scene": "figures/dem_scene.csv"} if "dem_scene" in config else {}),
     output:
         report("figures/claims.md", caption="../report/claims.rst", category="Evidence"),
     params:
@@ -172,6 +175,7 @@ rule tabulate_claims:
                 "observation_s": EVIDENCE["observation_threshold"]["duran_observation_s"],
             },
             "dem_validation": config.get("dem_validation"),
+            "dem_scene_se": config["dem_scene"]["analysis"]["se_criterion"] if "dem_scene" in config else None,
         },
     log:
         "logs/tabulate/claims.log",

@@ -505,7 +505,7 @@ $defs:
       defaults:
         type: object
         additionalProperties: false
-        required: [kn, friction, r_F, rho, T_set_erg, thermostat_damp_s, margin, box_d, r0_ratio, dt_fraction,
+        required: [kn, friction, r_F, rho, T_set_erg, thermostat_damp_s, thermostat_zero, margin, box_d, r0_ratio, dt_fraction,
                    melt_s, sim_time_s, measured_from_s, frame_every_s]
         properties:
           kn: {type: number}
@@ -514,6 +514,7 @@ $defs:
           rho: {type: number}
           T_set_erg: {type: number}
           thermostat_damp_s: {type: number}
+          thermostat_zero: {type: boolean}
           margin: {type: number}
           box_d: {type: [number, "null"]}
           r0_ratio: {type: [number, "null"]}
@@ -526,10 +527,11 @@ $defs:
       analysis:
         type: object
         additionalProperties: false
-        required: [blocks, relaxation_window_s]
+        required: [blocks, relaxation_window_s, se_criterion]
         properties:
           blocks: {description: "blocks of frames per run: an integer >= 2", type: integer, minimum: 2}
           relaxation_window_s: {type: number, exclusiveMinimum: 0}
+          se_criterion: {description: "the claims' tolerance in combined standard errors: > 0", type: number, exclusiveMinimum: 0}
       points:
         description: "named groups of points: D, nu, e (a number or a list), phi (a list), stage"
         type: object

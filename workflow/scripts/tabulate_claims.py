@@ -851,6 +851,10 @@ def main(snakemake):
         validation = read_csv(inp.dem_validation)
         rows, magnitude = build_dem(validation, block["dem_validation"], float(tables["fig4_height"]["T0"].iloc[0]))
         dem_section = render_dem(rows, magnitude, quotes, validation)
+    if "dem_scene" in inp.keys():
+        from common import claims_dem_scene
+
+        dem_section += claims_dem_scene.section(read_csv(inp.dem_scene), quotes, float(block["dem_scene_se"]))
     meta = {
         "quotes": ("every quote is checked verbatim against the paper's LaTeX source by "
                    "`tests/evidence/test_data_loader.py::test_shipped_facts_are_quoted_verbatim_from_the_paper` "

@@ -58,6 +58,10 @@ class GasBox:
     r_F, rho : cm, g/cm^3.
     T_set_erg : erg, the bath's temperature.
     thermostat_damp_s : s, the Langevin bath's velocity relaxation time.
+    thermostat_zero : the bath's random forces summed to zero each step (LAMMPS's ``zero yes``).
+        Off by default: with it the box's centre-of-mass motion feels the bath's drag and no
+        noise, so it freezes, and a heavy intruder, which carries a large share of the box's
+        mass, loses that share of its temperature (equipartition fails by about M_I / M_box).
     margin : grain diameters between r0 and the nearest box face (>= 3).
     box_d : box side in grain diameters, or None for the smallest box with the margin.
     r0_ratio : r0 / r_I, or None for the paper's 2 (4 at phi = 1).
@@ -80,6 +84,7 @@ class GasBox:
     rho: float = 2.7
     T_set_erg: float = 100.0
     thermostat_damp_s: float = 0.002
+    thermostat_zero: bool = False
     margin: float = 3.0
     box_d: float | None = None
     r0_ratio: float | None = None
@@ -103,6 +108,8 @@ class GasBox:
             if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))
                                       or not math.isfinite(value)):
                 raise ValueError(f"DEM scene: {key} = {value!r} is not a finite number (or null)")
+        if not isinstance(self.thermostat_zero, bool):
+            raise ValueError(f"DEM scene: thermostat_zero = {self.thermostat_zero!r} is not true or false")
         for key in ("D", "seed"):
             value = getattr(self, key)
             if isinstance(value, bool) or not isinstance(value, int):

@@ -23,7 +23,8 @@ import pandas as pd
 FLOAT_FORMAT = "%.17g"  # round trip: a run's row regenerates its box (and its input) exactly
 
 #: Keys of a GasBox the config's ``dem_scene:`` block sets (over its ``defaults``).
-BOX_KEYS = ("kn", "friction", "r_F", "rho", "T_set_erg", "thermostat_damp_s", "margin", "box_d", "r0_ratio",
+BOX_KEYS = ("kn", "friction", "r_F", "rho", "T_set_erg", "thermostat_damp_s", "thermostat_zero", "margin", "box_d",
+            "r0_ratio",
             "dt_fraction", "melt_s", "sim_time_s", "measured_from_s", "frame_every_s")
 
 #: The variant of the sweep's own runs (a free intruder, every key at its default).
@@ -68,11 +69,11 @@ def sweep(block: dict) -> dict:
         for phi in group["phi"]:
             for e in (group["e"] if isinstance(group["e"], list) else [group["e"]]):
                 add(group["D"], phi, e, group["nu"], DEFAULT_VARIANT, {}, int(group.get("stage", 1)))
-    base = block["variants_at"]
     for variant, changes in block["variants"].items():
         changes = dict(changes)
         stage = int(changes.pop("stage", 2))
-        add(base["D"], base["phi"], base["e"], base["nu"], variant, changes, stage)
+        at = changes.pop("at", block["variants_at"])  # a variant may sit at a point of its own
+        add(at["D"], at["phi"], at["e"], at["nu"], variant, changes, stage)
     return runs
 
 

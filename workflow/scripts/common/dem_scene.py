@@ -1,0 +1,181 @@
+"""The model at the DEM scene's points, and the numbers that confront the two.
+
+A point is (D, phi, e, nu_set, variant). Its case-1 runs (the intruder, free or held) and
+case-2 runs (no intruder; the held variant shares the free point's) give, with standard
+errors from the seeds' spread (case 1 and case 2 are independent runs):
+
+- shell_ratio_dem = <T_shell/T_r0>_1 / <T_shell/T_r0>_2, each run's shell temperature in units
+  of its own ring at r0 (the model's T0);
+- deficit_dem = 1 - (nu_shell,1 / nu_shell,2) / (the same at e = 1, same D, phi, nu_set): the
+  shell's packing deficit with the geometry's share (excluded volume, layering at the
+  intruder's surface) removed;
+- T_intruder / T_r0 of the free intruder (1 by equipartition at e = 1).
+
+The model is evaluated at the point's measured scene: nu = the runs' mean nu_r0, T0 = their
+mean T_r0, r0_ratio as run, N = the case-1 box's grains (one intruder per box, as (gammaI)
+spreads one intruder's dissipation over V = N/n), r_F and rho of the runs, g = the paper's
+100 cm/s^2 (no quantity here depends on it). The fitted lambda_F is the decay rate of the
+model's own case-2 form, T2(r) = T0 (I(lambda r)/I(lambda r0))^p (I = I0 in 2D, i0 in 3D;
+p = 2 linearised, 2/3 exact), fitted to each case-2 run's profile over r <= r0.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+from scipy import optimize, special
+
+from brazilnut import EXPANSION_FORMS, FIELDS, SCENE_KEYS, Scene, expansion_C, shell_mean_temperatures
+from brazilnut.motion import density_contrast
+from brazilnut.temperature import FIELD_POWER, decay_rates, temperature_profiles
+
+from .dem_scene_data import DEFAULT_VARIANT, seed_mean
+
+POINT = ("D", "phi", "e", "nu_set", "variant")
+PAPER_G = 100.0  # cm/s^2, the paper's captions' (nothing evaluated here depends on it)
+PAPER_N = 5000.0
+
+
+def _radial_I(D: int, x):
+    """I0(x) in 2D, i0(x) = sinh(x)/x in 3D, as exp-scaled logs: log I(x)."""
+    x = np.asarray(x, float)
+    if D == 2:
+        return np.log(special.i0e(x)) + x
+    with np.errstate(divide="ignore", invalid="ignore"):
+        small = x < 1e-8
+        return np.where(small, x**2 / 6.0, x + np.log(-np.expm1(-2.0 * np.where(small, 1.0, x)) / (2.0 * np.where(small, 1.0, x))))
+
+
+def fit_lambda(profile: pd.DataFrame, r0: float, D: int, field: str):
+    """lambda_F [1/cm] and T0 [erg] of T(r) = T0 (I(lambda r)/I(lambda r0))^p fitted to one case-2
+    profile's bins inside r0 (weighted by their errors); NaN where the fit cannot be made."""
+    inside = profile[(profile["r_hi_cm"] <= r0 + 1e-9) & np.isfinite(profile["T_err"]) & (profile["T_err"] > 0)]
+    if len(inside) < 3:
+        return math.nan, math.nan
+    r, T, err = (inside[c].to_numpy(float) for c in ("r_cm", "T_erg", "T_err"))
+    p = FIELD_POWER[field]
+
+    def model(params):
+        lam, T0 = params
+        return T0 * np.exp(p * (_radial_I(D, lam * r) - _radial_I(D, lam * r0)))
+
+    guess = (1.0 / r0, float(T[-1]))
+    fit = optimize.least_squares(lambda q: (model(q) - T) / err, guess, bounds=([0.0, 0.0], [np.inf, np.inf]))
+    return (float(fit.x[0]), float(fit.x[1])) if fit.success else (math.nan, math.nan)
+
+
+def point_table(runs: pd.DataFrame) -> pd.DataFrame:
+    """One row per point with both cases' runs: the DEM's numbers, seed means and errors."""
+    case1 = runs[runs["intruder"] != "none"]
+    rows = []
+    for key, one in case1.groupby(list(POINT), sort=True):
+        D, phi, e, nu_set, variant = key
+        partner = DEFAULT_VARIANT if variant == "held" else variant
+        two = runs[(runs["intruder"] == "none") & (runs["D"] == D) & (runs["phi"] == phi) & (runs["e"] == e)
+                   & (runs["nu_set"] == nu_set) & (runs["variant"] == partner)]
+        if two.empty:
+            continue
+        r1, r1_se, n1 = seed_mean(one["T_shell_over_T_r0"])
+        r2, r2_se, n2 = seed_mean(two["T_shell_over_T_r0"])
+        v1, v1_se, _ = seed_mean(one["nu_shell"])
+        v2, v2_se, _ = seed_mean(two["nu_shell"])
+        ti, ti_se, _ = seed_mean(one["T_intruder_erg"] / one["T_r0_erg"])
+        both = pd.concat([one, two])
+        ratio = r1 / r2
+        kept = v1 / v2
+        rows.append({
+            "D": int(D), "phi": phi, "e": e, "nu_set": nu_set, "variant": variant,
+            "intruder": one["intruder"].iloc[0], "seeds_case1": n1, "seeds_case2": n2,
+            "shell_T_case1": r1, "shell_T_case1_err": r1_se, "shell_T_case2": r2, "shell_T_case2_err": r2_se,
+            "shell_ratio_dem": ratio, "shell_ratio_err": ratio * math.hypot(r1_se / r1, r2_se / r2),
+            "nu_kept_dem": kept, "nu_kept_err": kept * math.hypot(v1_se / v1, v2_se / v2),
+            "T_intruder_over_T_r0": ti, "T_intruder_over_T_r0_err": ti_se,
+            "nu_r0_dem": float(both["nu_r0"].mean()), "T_r0_dem": float(both["T_r0_erg"].mean()),
+            "nu_shell_case1": v1, "nu_shell_case2": v2,
+            "n_grains": float(one["n_grains"].mean()), "r0_cm": float(one["r0_cm"].iloc[0]),
+            "r_I_cm": float(one["r_I_cm"].iloc[0]), "r_F": float(one["r_F"].iloc[0]), "rho": float(one["rho"].iloc[0]),
+            "drift_sigma_max": float(np.abs(both["drift_sigma"]).max()),
+        })
+    table = pd.DataFrame(rows)
+    if table.empty:
+        return table
+    # the geometric null: the same point at e = 1 (free variant)
+    deficit, deficit_err = [], []
+    for _, row in table.iterrows():
+        ref = table[(table["D"] == row["D"]) & (table["phi"] == row["phi"]) & (table["nu_set"] == row["nu_set"])
+                    & (table["e"] == 1.0) & (table["variant"] == DEFAULT_VARIANT)]
+        if ref.empty or row["e"] == 1.0:
+            deficit.append(math.nan)
+            deficit_err.append(math.nan)
+            continue
+        q = row["nu_kept_dem"] / ref["nu_kept_dem"].iloc[0]
+        deficit.append(1.0 - q)
+        deficit_err.append(q * math.hypot(row["nu_kept_err"] / row["nu_kept_dem"],
+                                          ref["nu_kept_err"].iloc[0] / ref["nu_kept_dem"].iloc[0]))
+    table["deficit_dem"] = deficit
+    table["deficit_err"] = deficit_err
+    return table
+
+
+def _scene(row, **override) -> Scene:
+    keys = dict(D=int(row["D"]), e=float(row["e"]), nu=float(row["nu_r0_dem"]), phi=float(row["phi"]),
+                N=float(row["n_grains"]), r0_ratio=float(row["r0_cm"] / row["r_I_cm"]), r_F=float(row["r_F"]),
+                rho=float(row["rho"]), T0=float(row["T_r0_dem"]), g=PAPER_G)
+    keys.update(override)
+    return Scene(**keys)
+
+
+def _shell_ratio(scene: Scene, field: str) -> float:
+    T1, T2 = shell_mean_temperatures(scene, field)
+    return float(T1 / T2)
+
+
+def evaluate(runs: pd.DataFrame, profiles: pd.DataFrame) -> pd.DataFrame:
+    """The point table with the model at each point, one row per (point, field, expansion)."""
+    points = point_table(runs)
+    out = []
+    for _, row in points.iterrows():
+        scene = _scene(row)
+        n_region = float(row["nu_r0_dem"] * (row["r0_cm"] / row["r_F"]) ** row["D"])
+        case2 = runs[(runs["intruder"] == "none") & (runs["D"] == row["D"]) & (runs["phi"] == row["phi"])
+                     & (runs["e"] == row["e"]) & (runs["nu_set"] == row["nu_set"])
+                     & (runs["variant"] == (DEFAULT_VARIANT if row["variant"] == "held" else row["variant"]))]
+        for field in FIELDS:
+            T1, T2 = shell_mean_temperatures(scene, field)
+            lam_F = float(decay_rates(scene, field)[1])
+            fits = [fit_lambda(profiles[profiles["run"] == r], float(row["r0_cm"]), int(row["D"]), field)[0]
+                    for r in case2["run"]]
+            lam_fit, lam_fit_se, _ = seed_mean(fits)
+            T2_centre = float(temperature_profiles(scene, 0.0, field)[1]) / float(scene.T0)
+            for form in EXPANSION_FORMS:
+                C = float(expansion_C(scene.D, scene.nu, form))
+                out.append({
+                    **{k: row[k] for k in ("variant", "intruder")},
+                    **{k: getattr(scene, k) for k in SCENE_KEYS}, "field": field, "expansion": form,
+                    "nu_set": row["nu_set"],
+                    **{k: row[k] for k in row.index if k not in POINT and k not in ("intruder", "r_F", "rho")},
+                    "shell_ratio_model": float(T1 / T2),
+                    "shell_ratio_model_N_region": _shell_ratio(_scene(row, N=n_region), field),
+                    "shell_ratio_model_N5000": _shell_ratio(_scene(row, N=PAPER_N), field),
+                    "alpha_dT_model": float(density_contrast(scene, field, form)),
+                    "alpha_dT_shell_model": C * float(T1 - T2) / float(scene.T0),
+                    "T2_centre_model": T2_centre,
+                    "lambda_F_model": lam_F, "lambda_F_fit": lam_fit, "lambda_F_fit_err": lam_fit_se,
+                })
+    return pd.DataFrame(out)
+
+
+def model_profiles(points: pd.DataFrame, r_points: int = 81) -> pd.DataFrame:
+    """The model's T1(r)/T0 and T2(r)/T0 on 0 <= r <= r0 at each point's scene (linearised and exact)."""
+    rows = []
+    for _, row in points.drop_duplicates(subset=list(POINT)).iterrows():
+        scene = Scene(**{k: (int(row[k]) if k == "D" else float(row[k])) for k in SCENE_KEYS})
+        r = np.linspace(0.0, float(scene.r0), r_points)
+        for field in FIELDS:
+            T1, T2 = temperature_profiles(scene, r, field)
+            for ri, t1, t2 in zip(r, np.asarray(T1) / float(scene.T0), np.asarray(T2) / float(scene.T0)):
+                rows.append({**{k: row[k] for k in POINT}, **{k: row[k] for k in SCENE_KEYS}, "field": field,
+                             "r_cm": ri, "T1_over_T0": t1, "T2_over_T0": t2})
+    return pd.DataFrame(rows)
