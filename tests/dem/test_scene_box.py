@@ -149,3 +149,22 @@ def test_a_heavy_intruders_temperature_is_not_taken_away_by_the_boxs_mean():
     sums = {k: np.array([f[k] for f in frames]) for k in frames[0]}
     summary, _ = summarise(np.arange(400) * 0.01, sums, bins, r_I=0.4, r0=0.8, r_F=0.1, D=D, measured_from_s=0.0)
     assert abs(summary["T_intruder_erg"] - T) < 3 * summary["T_intruder_err"]
+
+
+@pytest.mark.parametrize("D", [2, 3])
+def test_a_frames_bins_are_each_grains_overlap_with_each_shell_edge_by_edge(D):
+    """frame_sums overlaps every grain with every bin edge in one broadcast call: the same
+    numbers as the lens formula taken edge by edge, grain by grain (to rounding)."""
+    rng = np.random.default_rng(8)
+    n, L, r_F = 200, 3.0, 0.1
+    pos = rng.uniform(0, L, size=(n, D))
+    vel = rng.normal(size=(n, D))
+    mass = rng.uniform(1, 2, size=n)
+    bins = RadialBins.spanning(0.3, 1.2, r_F, D)
+    sums = frame_sums(pos, vel, mass, np.full(n, r_F), np.ones(n, bool), np.full(D, L / 2), L, bins, None)
+    sep = pos - L / 2
+    s = np.sqrt((sep**2).sum(axis=1))
+    cum = np.array([[float(overlap_with_ball(np.array([r_F]), R, np.array([si]), D)[0]) for si in s] for R in bins.edges])
+    w = np.diff(cum, axis=0)
+    np.testing.assert_allclose(sums["w"], w.sum(axis=1), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(sums["wmv2"], w @ (mass * (vel**2).sum(axis=1)), rtol=1e-12, atol=1e-15)

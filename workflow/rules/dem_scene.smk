@@ -35,8 +35,27 @@ SCENE_ANALYSIS = [str(_SCENE_SOURCES / "gas_analysis.py"), "workflow/scripts/com
 
 
 def scene_runs(stage=None):
-    """Runs of the sweep (of one stage, or all), in the config's order."""
+    """Runs of the sweep (of one stage and those before it, or all), in the config's order."""
     return [r for r, spec in SCENE_RUNS.items() if stage is None or spec["stage"] <= int(stage)]
+
+
+def _committed():
+    """Runs already in data/dem/scene/runs.csv: the sweep resumes, it never reruns them (to
+    rerun one, delete its row there)."""
+    path = Path("data/dem/scene/runs.csv")
+    if not path.exists():
+        return set()
+    import pandas as pd
+
+    return set(pd.read_csv(path, usecols=["run"])["run"])
+
+
+SCENE_COMMITTED = _committed()
+
+
+def pending_runs(stage):
+    """The stage's runs (and its predecessors') that data/dem/scene/ does not hold yet."""
+    return [r for r in scene_runs(stage) if r not in SCENE_COMMITTED]
 
 
 wildcard_constraints:
@@ -88,16 +107,20 @@ rule measure_dem_scene:
 
 
 rule collect_dem_scene:
-    """Every run's summary, profile and relaxation, one table each."""
+    """The committed runs and every new run's summary, profile and relaxation, one table each."""
     input:
-        runs=lambda w: expand("results/dem_scene/summaries/{r}.csv", r=scene_runs(w.stage)),
-        profiles=lambda w: expand("results/dem_scene/profiles/{r}.csv", r=scene_runs(w.stage)),
-        relaxation=lambda w: expand("results/dem_scene/relaxation/{r}.csv", r=scene_runs(w.stage)),
+        runs=lambda w: expand("results/dem_scene/summaries/{r}.csv", r=pending_runs(w.stage)),
+        profiles=lambda w: expand("results/dem_scene/profiles/{r}.csv", r=pending_runs(w.stage)),
+        relaxation=lambda w: expand("results/dem_scene/relaxation/{r}.csv", r=pending_runs(w.stage)),
+        committed=[f"data/dem/scene/{n}.csv" for n in ("runs", "profiles", "relaxation")] if SCENE_COMMITTED else [],
         common=SCENE_ANALYSIS,
     output:
         runs="results/dem_scene/stage{stage}/runs.csv",
         profiles="results/dem_scene/stage{stage}/profiles.csv",
         relaxation="results/dem_scene/stage{stage}/relaxation.csv",
+    params:
+        keep=lambda w: [r for r in scene_runs(w.stage) if r in SCENE_COMMITTED],
+        order=lambda w: scene_runs(w.stage),
     wildcard_constraints:
         stage=r"\d+",
     log:
@@ -109,7 +132,7 @@ rule collect_dem_scene:
 
 
 def _publish_inputs(stage):
-    runs = scene_runs(stage)
+    runs = pending_runs(stage)
     return dict(
         runs=f"results/dem_scene/stage{stage}/runs.csv",
         profiles=f"results/dem_scene/stage{stage}/profiles.csv",

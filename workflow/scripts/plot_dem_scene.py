@@ -99,9 +99,12 @@ if len(pts):
                    capsize=2, label=f"against α ΔT (centre), {form} C", markerfacecolor="white")
     m = pts[pts["expansion"] == "corrected"]
     d.plot(m["alpha_dT_shell_model"], m["deficit_dem"], "kx", label="against C <T1 − T2>shell / T0, corrected")
-    top = float(np.nanmax(np.abs(np.r_[pts["alpha_dT_model"], pts["deficit_dem"] + SE * pts["deficit_err"]])))
-    d.plot([-top, top], [-top, top], color="0.5", linewidth=0.8, label="deficit = prediction")
+    span = np.r_[pts["alpha_dT_model"], pts["alpha_dT_shell_model"]]
+    span = span[span > 0]
+    line = np.geomspace(span.min() / 2, span.max() * 2, 50)
+    d.plot(line, line, color="0.5", linewidth=0.8, label="deficit = prediction")
     d.axhline(0.0, color="0.3", linewidth=0.6)
+    d.set_xscale("log")
     d.legend(fontsize=6)
 else:
     panel_note(d, "no point with its e = 1 null yet")
@@ -110,9 +113,10 @@ d.set(xlabel="model's density contrast", ylabel="1 − (ν1/ν2) / (ν1/ν2 at e
 # (e) lambda_F: fitted to case 2's T2(r) with the model's form, against the model's
 for field, marker in (("exact", "o"), ("linearised", "s")):
     m = select(table, field=field, expansion="corrected")
+    m = m[m["e"] < 1.0]  # at e = 1 the model's lambda_F is 0 and T2 is flat: nothing to fit
     e_ax.errorbar(m["lambda_F_model"], m["lambda_F_fit"], yerr=SE * m["lambda_F_fit_err"], marker=marker,
                   linestyle="none", capsize=2, markerfacecolor="white", label=f"{field} field")
-top = float(np.nanmax(np.r_[table["lambda_F_model"], table["lambda_F_fit"]])) * 1.1
+top = float(np.nanmax(np.r_[table["lambda_F_model"], table["lambda_F_fit"]], initial=1.0)) * 1.1
 e_ax.plot([0, top], [0, top], color="0.5", linewidth=0.8, label="fit = model")
 e_ax.set(xlabel="λ_F, model [1/cm]", ylabel="λ_F fitted to T2(r) [1/cm]", title="(e) the decay rate λ_F")
 e_ax.legend(fontsize=7)
@@ -153,7 +157,6 @@ for keys, colour, label in ((dict(D=3, phi=4.0, nu_set=0.25, variant="free"), "C
     pts = one_row_per_point(select(table, **keys))
     h.errorbar(pts["e"], pts["T_intruder_over_T_r0"], yerr=SE * pts["T_intruder_over_T_r0_err"], marker="o",
                linestyle="none", color=colour, capsize=3, markerfacecolor="white", label=label)
-    h.plot(pts["e"], pts["shell_T_case1"], color=colour, linestyle=":", label="its shell's T_shell / T_r0")
 h.axhline(1.0, color="0.3", linewidth=0.8)
 h.set(xlabel="restitution e", ylabel="T_intruder / T_r0", title="(h) the free intruder's temperature")
 h.legend(fontsize=6)

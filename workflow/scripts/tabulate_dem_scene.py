@@ -39,6 +39,7 @@ for _, r in exact.sort_values(["D", "nu_set", "variant", "e", "phi"]).iterrows()
                  "seeds": f"{int(r['seeds_case1'])}+{int(r['seeds_case2'])}", "nu_r0": r["nu"],
                  "shell_ratio_dem": r["shell_ratio_dem"], "shell_ratio_err": r["shell_ratio_err"],
                  "model_exact": r["shell_ratio_model"], "model_linearised": lin.loc[key, "shell_ratio_model"],
+                 "model_N_region": r["shell_ratio_model_N_region"], "model_N5000": r["shell_ratio_model_N5000"],
                  "deficit_dem": r["deficit_dem"], "deficit_err": r["deficit_err"],
                  "alpha_dT_corrected": r["alpha_dT_model"], "alpha_dT_printed": printed.loc[key, "alpha_dT_model"],
                  "T_intruder_over_T_r0": r["T_intruder_over_T_r0"], "lambda_F_fit": r["lambda_F_fit"],
@@ -60,6 +61,9 @@ lines = ["# The paper's scene in the DEM: generated tables", "",
          f"Written by rule `tabulate_dem_scene` from `{snakemake.input.data}` and `{snakemake.input.runs}`; "
          "do not edit. Shown in docs/dem-scene.md.", "",
          "## Points (exact field, corrected C unless named; DEM: seeds' mean and standard error)", "",
+         "Shell ratio: <T>shell,1 / <T>shell,2 over r_I + r_F < r < r0. The model's with N = the box's grains, "
+         "and (model_N_region, model_N5000) with N = n V(r0) and the paper's N = 5000. Deficit: 1 − "
+         "(ν_shell,1/ν_shell,2) / (the same at e = 1).", "",
          *markdown(points), "",
          "## Engine cost", "",
          f"{total['runs']} runs, {g(total['engine_s'])} s of engine time, {g(total['us'])} µs per grain-step "

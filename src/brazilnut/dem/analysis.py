@@ -67,24 +67,25 @@ def ball_measure(R, D: int):
     return math.pi * R**2 if D == 2 else 4.0 / 3.0 * math.pi * R**3
 
 
-def overlap_with_ball(a: np.ndarray, R: float, c: np.ndarray, D: int) -> np.ndarray:
+def overlap_with_ball(a: np.ndarray, R, c: np.ndarray, D: int) -> np.ndarray:
     """Area (D = 2) or volume (D = 3) of the intersection of a ball of radius a with a ball
-    of radius R whose centre is at distance c: the lens formulas of two circles / spheres."""
-    a, c = np.broadcast_arrays(np.asarray(a, float), np.asarray(c, float))
-    out = np.zeros(np.broadcast(a, c).shape)
+    of radius R whose centre is at distance c: the lens formulas of two circles / spheres.
+    a, R and c broadcast together (R an array too: every grain against every bin edge at once)."""
+    a, c, R = np.broadcast_arrays(np.asarray(a, float), np.asarray(c, float), np.asarray(R, float))
+    out = np.zeros(a.shape)
     inside = c <= np.abs(R - a)  # one ball inside the other
-    out[inside] = ball_measure(np.minimum(a[inside], R), D)
+    out[inside] = ball_measure(np.minimum(a[inside], R[inside]), D)
     lens = (c < R + a) & ~inside
     if np.any(lens):
-        aa, cc = a[lens], c[lens]
+        aa, cc, RR = a[lens], c[lens], R[lens]
         if D == 2:
-            x = np.clip((cc**2 + aa**2 - R**2) / (2 * cc * aa), -1, 1)
-            y = np.clip((cc**2 + R**2 - aa**2) / (2 * cc * R), -1, 1)
-            k = (-cc + aa + R) * (cc + aa - R) * (cc - aa + R) * (cc + aa + R)
-            out[lens] = aa**2 * np.arccos(x) + R**2 * np.arccos(y) - 0.5 * np.sqrt(np.maximum(k, 0.0))
+            x = np.clip((cc**2 + aa**2 - RR**2) / (2 * cc * aa), -1, 1)
+            y = np.clip((cc**2 + RR**2 - aa**2) / (2 * cc * RR), -1, 1)
+            k = (-cc + aa + RR) * (cc + aa - RR) * (cc - aa + RR) * (cc + aa + RR)
+            out[lens] = aa**2 * np.arccos(x) + RR**2 * np.arccos(y) - 0.5 * np.sqrt(np.maximum(k, 0.0))
         else:
-            out[lens] = (math.pi * (R + aa - cc) ** 2
-                         * (cc**2 + 2 * cc * aa - 3 * aa**2 + 2 * cc * R + 6 * aa * R - 3 * R**2) / (12 * cc))
+            out[lens] = (math.pi * (RR + aa - cc) ** 2
+                         * (cc**2 + 2 * cc * aa - 3 * aa**2 + 2 * cc * RR + 6 * aa * RR - 3 * RR**2) / (12 * cc))
     return out
 
 

@@ -77,7 +77,7 @@ def frame_sums(pos, vel, mass, radius, grain, centre, box: float, bins: RadialBi
     a, m, v = radius[grain], mass[grain], vel[grain]
     near = s - a < bins.edges[-1]
     s, a, m, v = s[near], a[near], m[near], v[near]
-    cumulative = np.stack([overlap_with_ball(a, R, s, bins.D) for R in bins.edges])  # (B+1, n)
+    cumulative = overlap_with_ball(a[None, :], bins.edges[:, None], s[None, :], bins.D)  # (B+1, n), one call
     w = np.diff(cumulative, axis=0)  # (B, n)
     D = pos.shape[1]
     has = intruder is not None

@@ -91,16 +91,22 @@ def seed_mean(values) -> tuple[float, float, int]:
 
 
 def publish(runs_csv, profiles_csv, relaxation_csv, inputs, starts, data_dir) -> None:
-    """Copy a finished sweep into data/dem/scene/, replacing what was there."""
+    """Write the sweep's tables into data/dem/scene/ and add the new runs' inputs and starts;
+    the files of a run the tables no longer hold (one the config stopped asking for) go."""
     data_dir = Path(data_dir)
     for sub in ("inputs", "starts"):
-        if (data_dir / sub).exists():
-            shutil.rmtree(data_dir / sub)
-        (data_dir / sub).mkdir(parents=True)
+        (data_dir / sub).mkdir(parents=True, exist_ok=True)
     for path in inputs:
         shutil.copyfile(path, data_dir / "inputs" / Path(path).name)
     for path in starts:
         shutil.copyfile(path, data_dir / "starts" / Path(path).name)
+    runs = set(pd.read_csv(runs_csv)["run"])
+    for path in (data_dir / "inputs").glob("in.*"):
+        if path.name[3:] not in runs:
+            path.unlink()
+    for path in (data_dir / "starts").glob("*.start.csv"):
+        if path.name.removesuffix(".start.csv") not in runs:
+            path.unlink()
     shutil.copyfile(profiles_csv, data_dir / "profiles.csv")
     shutil.copyfile(relaxation_csv, data_dir / "relaxation.csv")
     shutil.copyfile(runs_csv, data_dir / "runs.csv")  # last: its presence means the rest is there
