@@ -18,7 +18,8 @@ import pytest
 import yaml
 
 import brazilnut as bn
-import tabulate_claims as tc
+from common import claims_dem as dc
+from common import claims_format as cf
 from common import reference_model as mpref
 from common.dem_validation import combined_se, evaluate, shape, summary
 
@@ -189,7 +190,7 @@ def test_weighted_slope_matches_numpy_polyfit():
     x = np.array([1.0, 1.5, 2.0, 3.0, 4.0])
     y = np.array([0.0, 0.03, 0.1, 0.17, 0.25])
     se = np.array([0.005, 0.03, 0.015, 0.05, 0.05])
-    slope, slope_se = tc._weighted_slope(x, y, se)
+    slope, slope_se = dc._weighted_slope(x, y, se)
     coef, cov = np.polyfit(x, y, 1, w=1 / se, cov="unscaled")
     assert slope == pytest.approx(coef[0], rel=1e-12)
     assert slope_se == pytest.approx(math.sqrt(cov[0, 0]), rel=1e-12)
@@ -197,7 +198,7 @@ def test_weighted_slope_matches_numpy_polyfit():
 
 # ---------------------------------------------------------------- the verdicts follow the DEM
 def verdicts(validation):
-    rows, _ = tc.build_dem(validation, BLOCK, 3.0e7)
+    rows, _ = dc.build(validation, BLOCK, 3.0e7)
     return {r["id"]: r["verdict"] for r in rows}
 
 
@@ -208,7 +209,7 @@ def committed(validation):
 
 def model_column(validation, column, expansion="corrected"):
     """The exact field's model column of each (run, expansion), aligned with every row."""
-    pick = validation[(validation["field"] == tc.DEM_FIELD) & (validation["expansion"] == expansion)]
+    pick = validation[(validation["field"] == dc.DEM_FIELD) & (validation["expansion"] == expansion)]
     return validation["run"].map(pick.set_index("run")[column])
 
 
@@ -219,7 +220,7 @@ def spread(validation, size=0.05):
 
 def test_a_shell_at_the_far_temperature_is_not_hotter(validation, committed):
     got = verdicts(validation.assign(shell_ratio_dem=1.0 + 0.001 * (validation["seed"] - 2)))["shell_is_hotter"]
-    assert got.startswith(f"hotter: {tc.CONTRADICTED}") and got != committed["shell_is_hotter"]
+    assert got.startswith(f"hotter: {cf.CONTRADICTED}") and got != committed["shell_is_hotter"]
 
 
 def test_a_hot_grain_sized_intruder_fails_the_null(validation, committed):
@@ -232,41 +233,41 @@ def test_a_hot_grain_sized_intruder_fails_the_null(validation, committed):
 def test_a_shell_as_hot_as_the_model_says_agrees_with_it(validation, committed):
     as_model = validation.assign(shell_ratio_dem=model_column(validation, "shell_ratio_model") * spread(validation, 0.001))
     got = verdicts(as_model)["shell_is_hotter"]
-    assert f"by the model's amount: {tc.SUPPORTED}" in got and got != committed["shell_is_hotter"]
+    assert f"by the model's amount: {cf.SUPPORTED}" in got and got != committed["shell_is_hotter"]
 
 
 def test_a_deficit_of_exactly_alpha_delta_t_agrees_with_the_corrected_c(validation, committed):
     as_model = validation.assign(deficit_dem=model_column(validation, "alpha_dT_model") * spread(validation, 0.001))
     got = verdicts(as_model)["shell_is_less_dense"]
-    assert f"corrected C: {tc.SUPPORTED}" in got and got != committed["shell_is_less_dense"]
+    assert f"corrected C: {cf.SUPPORTED}" in got and got != committed["shell_is_less_dense"]
 
 
 def test_a_deficit_growing_beyond_the_grain_sized_control_is_less_dense(validation, committed):
     grows = validation.assign(deficit_dem=(0.3 + 0.1 * validation["phi"]) * spread(validation, 0.01))
     got = verdicts(grows)["shell_is_less_dense"]
-    assert got.startswith(f"less dense than the φ = 1 shell: {tc.SUPPORTED}")
-    assert committed["shell_is_less_dense"].startswith(f"less dense than the φ = 1 shell: {tc.CONTRADICTED}")
+    assert got.startswith(f"less dense than the φ = 1 shell: {cf.SUPPORTED}")
+    assert committed["shell_is_less_dense"].startswith(f"less dense than the φ = 1 shell: {cf.CONTRADICTED}")
 
 
 def test_a_rise_velocity_falling_with_phi_contradicts_the_claim(validation, committed):
     falling = validation.assign(rise_velocity_cm_s=spread(validation, 0.01) / validation["phi"] ** 2)
     got = verdicts(falling)["rise_velocity_grows_with_phi"]
-    assert got.startswith("DEM: ") and f"2d {tc.CONTRADICTED}" in got and got != committed["rise_velocity_grows_with_phi"]
+    assert got.startswith("DEM: ") and f"2d {cf.CONTRADICTED}" in got and got != committed["rise_velocity_grows_with_phi"]
 
 
 def test_a_3d_rise_equal_to_the_model_fits(validation, committed):
     as_model = validation.assign(rise_velocity_cm_s=model_column(validation, "u_s_model") * spread(validation, 0.02))
     got = verdicts(as_model)["duran_fit"]
-    assert f"3d: {tc.SUPPORTED}" in got and f"3d: {tc.SUPPORTED}" not in committed["duran_fit"]
+    assert f"3d: {cf.SUPPORTED}" in got and f"3d: {cf.SUPPORTED}" not in committed["duran_fit"]
 
 
 def test_a_2d_rise_shaped_like_the_corrected_model_fits_and_one_far_off_does_not(validation, committed):
     shaped = validation.assign(rise_velocity_cm_s=0.01 * model_column(validation, "u_s_model") * spread(validation, 0.02))
-    assert f"2d_kn10 corrected C: {tc.SUPPORTED}" in verdicts(shaped)["duran_fit"]
-    assert f"2d_kn10 corrected C: {tc.CONTRADICTED}" in committed["duran_fit"]
+    assert f"2d_kn10 corrected C: {cf.SUPPORTED}" in verdicts(shaped)["duran_fit"]
+    assert f"2d_kn10 corrected C: {cf.CONTRADICTED}" in committed["duran_fit"]
     flat = validation.assign(rise_velocity_cm_s=0.1 * spread(validation, 0.02))
-    assert f"2d printed C: {tc.CONTRADICTED}" in verdicts(flat)["duran_fit"]
-    assert f"2d printed C: {tc.SUPPORTED}" in committed["duran_fit"]
+    assert f"2d printed C: {cf.CONTRADICTED}" in verdicts(flat)["duran_fit"]
+    assert f"2d printed C: {cf.SUPPORTED}" in committed["duran_fit"]
 
 
 def test_a_bed_where_only_the_largest_phi_climbs_has_a_threshold_there(validation, committed):
@@ -287,10 +288,10 @@ def test_a_3d_bed_climbing_as_the_model_says_agrees_with_it_everywhere(validatio
 
 
 def test_the_section_renders_every_claim_with_its_quote(validation):
-    rows, magnitude = tc.build_dem(validation, BLOCK, 3.0e7)
+    rows, magnitude = dc.build(validation, BLOCK, 3.0e7)
     from common import experimental_data as ed
     quotes = {f["id"]: f for f in ed.load_facts(ROOT / "data" / "paper_claims.yaml")["facts"]}
-    text = "\n".join(tc.render_dem(rows, magnitude, quotes, validation))
+    text = "\n".join(dc.render(rows, magnitude, quotes, validation))
     for i in range(1, len(rows) + 1):
         assert f"\n| {i} | “" in text
     for r in rows:
@@ -301,11 +302,11 @@ def test_the_section_renders_every_claim_with_its_quote(validation):
 def test_variants_at_one_phi_leave_the_phi_claims_untestable_and_one_seed_leaves_all(validation):
     one_phi = verdicts(validation[validation["phi"] == 4.0])
     for claim in ("rise_velocity_grows_with_phi", "duran_fit", "threshold_is_observational"):
-        assert one_phi[claim] == tc.NO_SWEEP
+        assert one_phi[claim] == dc.NO_SWEEP
     assert one_phi["shell_is_hotter"].startswith("hotter: partly: hotter in 2d at φ = 4")
-    assert "less dense than the φ = 1 shell: " + tc.NO_SWEEP in one_phi["shell_is_less_dense"]
+    assert "less dense than the φ = 1 shell: " + dc.NO_SWEEP in one_phi["shell_is_less_dense"]
     one_seed = validation[validation["seed"] == 1]
-    assert set(verdicts(one_seed).values()) == {tc.NO_SWEEP}
+    assert set(verdicts(one_seed).values()) == {dc.NO_SWEEP}
 
 
 def test_2d_magnitudes_depend_on_the_unit_system_and_3d_ones_do_not(validation):
