@@ -54,6 +54,7 @@ if "dem" in config:
     include: "workflow/rules/dem_plot.smk"
 
     OTHER += ["dem_rise", "dem_fields", "dem_cost"]
+    EXTRA += [f"figures/dem_{table}.md" for table in ("summary", "convergence", "cost", "scan")]
 
 # The model against the DEM: needs the DEM's committed data and the claims table.
 if "dem_validation" in config:

@@ -19,7 +19,7 @@ import yaml
 
 import brazilnut as bn
 from common import claims_dem as dc
-from common import claims_format as cf
+from common import claims_paper as cp
 from common import reference_model as mpref
 from common.dem_validation import combined_se, evaluate, shape, summary
 
@@ -220,7 +220,7 @@ def spread(validation, size=0.05):
 
 def test_a_shell_at_the_far_temperature_is_not_hotter(validation, committed):
     got = verdicts(validation.assign(shell_ratio_dem=1.0 + 0.001 * (validation["seed"] - 2)))["shell_is_hotter"]
-    assert got.startswith(f"hotter: {cf.CONTRADICTED}") and got != committed["shell_is_hotter"]
+    assert got.startswith(f"hotter: {cp.CONTRADICTED}") and got != committed["shell_is_hotter"]
 
 
 def test_a_hot_grain_sized_intruder_fails_the_null(validation, committed):
@@ -233,41 +233,41 @@ def test_a_hot_grain_sized_intruder_fails_the_null(validation, committed):
 def test_a_shell_as_hot_as_the_model_says_agrees_with_it(validation, committed):
     as_model = validation.assign(shell_ratio_dem=model_column(validation, "shell_ratio_model") * spread(validation, 0.001))
     got = verdicts(as_model)["shell_is_hotter"]
-    assert f"by the model's amount: {cf.SUPPORTED}" in got and got != committed["shell_is_hotter"]
+    assert f"by the model's amount: {cp.SUPPORTED}" in got and got != committed["shell_is_hotter"]
 
 
 def test_a_deficit_of_exactly_alpha_delta_t_agrees_with_the_corrected_c(validation, committed):
     as_model = validation.assign(deficit_dem=model_column(validation, "alpha_dT_model") * spread(validation, 0.001))
     got = verdicts(as_model)["shell_is_less_dense"]
-    assert f"corrected C: {cf.SUPPORTED}" in got and got != committed["shell_is_less_dense"]
+    assert f"corrected C: {cp.SUPPORTED}" in got and got != committed["shell_is_less_dense"]
 
 
 def test_a_deficit_growing_beyond_the_grain_sized_control_is_less_dense(validation, committed):
     grows = validation.assign(deficit_dem=(0.3 + 0.1 * validation["phi"]) * spread(validation, 0.01))
     got = verdicts(grows)["shell_is_less_dense"]
-    assert got.startswith(f"less dense than the φ = 1 shell: {cf.SUPPORTED}")
-    assert committed["shell_is_less_dense"].startswith(f"less dense than the φ = 1 shell: {cf.CONTRADICTED}")
+    assert got.startswith(f"less dense than the φ = 1 shell: {cp.SUPPORTED}")
+    assert committed["shell_is_less_dense"].startswith(f"less dense than the φ = 1 shell: {cp.CONTRADICTED}")
 
 
 def test_a_rise_velocity_falling_with_phi_contradicts_the_claim(validation, committed):
     falling = validation.assign(rise_velocity_cm_s=spread(validation, 0.01) / validation["phi"] ** 2)
     got = verdicts(falling)["rise_velocity_grows_with_phi"]
-    assert got.startswith("DEM: ") and f"2d {cf.CONTRADICTED}" in got and got != committed["rise_velocity_grows_with_phi"]
+    assert got.startswith("DEM: ") and f"2d {cp.CONTRADICTED}" in got and got != committed["rise_velocity_grows_with_phi"]
 
 
 def test_a_3d_rise_equal_to_the_model_fits(validation, committed):
     as_model = validation.assign(rise_velocity_cm_s=model_column(validation, "u_s_model") * spread(validation, 0.02))
     got = verdicts(as_model)["duran_fit"]
-    assert f"3d: {cf.SUPPORTED}" in got and f"3d: {cf.SUPPORTED}" not in committed["duran_fit"]
+    assert f"3d: {cp.SUPPORTED}" in got and f"3d: {cp.SUPPORTED}" not in committed["duran_fit"]
 
 
 def test_a_2d_rise_shaped_like_the_corrected_model_fits_and_one_far_off_does_not(validation, committed):
     shaped = validation.assign(rise_velocity_cm_s=0.01 * model_column(validation, "u_s_model") * spread(validation, 0.02))
-    assert f"2d_kn10 corrected C: {cf.SUPPORTED}" in verdicts(shaped)["duran_fit"]
-    assert f"2d_kn10 corrected C: {cf.CONTRADICTED}" in committed["duran_fit"]
+    assert f"2d_kn10 corrected C: {cp.SUPPORTED}" in verdicts(shaped)["duran_fit"]
+    assert f"2d_kn10 corrected C: {cp.CONTRADICTED}" in committed["duran_fit"]
     flat = validation.assign(rise_velocity_cm_s=0.1 * spread(validation, 0.02))
-    assert f"2d printed C: {cf.CONTRADICTED}" in verdicts(flat)["duran_fit"]
-    assert f"2d printed C: {cf.SUPPORTED}" in committed["duran_fit"]
+    assert f"2d printed C: {cp.CONTRADICTED}" in verdicts(flat)["duran_fit"]
+    assert f"2d printed C: {cp.SUPPORTED}" in committed["duran_fit"]
 
 
 def test_a_bed_where_only_the_largest_phi_climbs_has_a_threshold_there(validation, committed):

@@ -95,9 +95,10 @@ def test_tiny_sweep_shows_progress_in_its_log(tiny_sweep):
     assert log.count("\n") > 20
 
 
-def test_dem_figures_draw_from_the_published_data(tiny_sweep):
+def test_dem_figures_and_tables_draw_from_the_published_data(tiny_sweep):
     tree, _ = tiny_sweep
     targets = [f"figures/dem_{name}.{ext}" for name in ("rise", "fields", "cost") for ext in ("png", "pdf", "csv")]
+    targets += [f"figures/dem_{table}.md" for table in ("summary", "convergence", "cost", "scan")]
     jobs = planned_jobs(snakemake(tree, "-n", "--cores", "1", *targets))
     assert not ENGINE_RULES & set(jobs)
     snakemake(tree, "--cores", "2", *targets)

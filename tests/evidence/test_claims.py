@@ -8,8 +8,8 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
-from common import claims_format as cf
 from common import claims_paper as ec
+from common import markdown
 from brazilnut import EXPANSION_FORMS, SCENE_KEYS, Scene, height, settling_velocity, temperature_ratio
 from brazilnut.threshold import apparent_threshold
 
@@ -59,19 +59,19 @@ def fig4():
 
 
 def test_tau_above_one_is_supported_and_a_tau_below_one_contradicts_it(fig2):
-    assert ec.claim_tau_above_one(fig2)["verdict"] == cf.SUPPORTED
+    assert ec.claim_tau_above_one(fig2)["verdict"] == ec.SUPPORTED
     bad = fig2.copy()
     bad.loc[bad.index[3], "tau"] = 0.999
-    assert ec.claim_tau_above_one(bad)["verdict"] == cf.CONTRADICTED
+    assert ec.claim_tau_above_one(bad)["verdict"] == ec.CONTRADICTED
 
 
 def test_tau_near_unity_at_e_099_reports_where_it_stops_holding(fig2):
     c = ec.claim_tau_near_unity(fig2, tol=0.05)
     part = fig2[np.isclose(fig2["e"], 0.99)]
     first = part.loc[(part["tau"] - 1).abs() > 0.05, "phi"].min()
-    assert c["verdict"] == f"{cf.CONTRADICTED} for φ ≥ {cf.fmt(first)} (holds below)"
-    assert ec.claim_tau_near_unity(fig2, tol=10.0)["verdict"] == cf.SUPPORTED
-    assert ec.claim_tau_near_unity(fig2[fig2["e"] < 0.9], tol=0.05)["verdict"] == cf.UNTESTABLE
+    assert c["verdict"] == f"{ec.CONTRADICTED} for φ ≥ {markdown.fmt(first)} (holds below)"
+    assert ec.claim_tau_near_unity(fig2, tol=10.0)["verdict"] == ec.SUPPORTED
+    assert ec.claim_tau_near_unity(fig2[fig2["e"] < 0.9], tol=0.05)["verdict"] == ec.UNTESTABLE
 
 
 def test_tau_grows_but_the_temperature_difference_peaks(fig2):
@@ -82,9 +82,9 @@ def test_tau_grows_but_the_temperature_difference_peaks(fig2):
 
 def test_equipartition_is_restored_as_e_tends_to_one(fig2):
     c = ec.claim_equipartition(fig2, [0.9, 0.99, 0.999, 0.9999, 0.99999, 0.999999, 1.0], 1e-4)
-    assert c["verdict"] == cf.SUPPORTED
+    assert c["verdict"] == ec.SUPPORTED
     assert all("τ(1) = 1" in line for line in c["printed"])
-    assert ec.claim_equipartition(fig2, [0.9, 0.99], 1e-4)["verdict"] == cf.CONTRADICTED
+    assert ec.claim_equipartition(fig2, [0.9, 0.99], 1e-4)["verdict"] == ec.CONTRADICTED
 
 
 def test_printed_C_misses_the_dilute_limit_in_2d_and_the_corrected_one_meets_it():
@@ -95,7 +95,7 @@ def test_printed_C_misses_the_dilute_limit_in_2d_and_the_corrected_one_meets_it(
 
 def test_rise_velocity_grows_on_the_plotted_range(fig5, fig4):
     c = ec.claim_rise_velocity_grows(fig5, fig4, 60.0)
-    assert c["verdict"].startswith(cf.SUPPORTED)
+    assert c["verdict"].startswith(ec.SUPPORTED)
     shrunk = fig5.copy()
     shrunk.loc[shrunk.index[-1], "u_s"] = 0.0
     assert ec.claim_rise_velocity_grows(shrunk, fig4, 60.0)["verdict"] != c["verdict"]
@@ -104,9 +104,9 @@ def test_rise_velocity_grows_on_the_plotted_range(fig5, fig4):
 def test_phi_2_height_after_one_minute_is_the_library_value(fig4):
     c = ec.claim_phi_2_one_minute(fig4, 1.0)
     z = float(height(Scene(**FIG3, phi=2.0), 60.0, "linearised", "printed"))
-    assert f"z(60 s) = {cf.fmt(z)} cm" in c["printed"][0]
-    assert c["verdict"].startswith(cf.SUPPORTED)
-    assert ec.claim_phi_2_one_minute(fig4, 0.01)["verdict"] == cf.CONTRADICTED  # 0.64 and 0.034 diameters
+    assert f"z(60 s) = {markdown.fmt(z)} cm" in c["printed"][0]
+    assert c["verdict"].startswith(ec.SUPPORTED)
+    assert ec.claim_phi_2_one_minute(fig4, 0.01)["verdict"] == ec.CONTRADICTED  # 0.64 and 0.034 diameters
     assert ec.claim_phi_2_one_minute(fig4, 0.1)["verdict"].startswith("printed: contradicted; corrected: supported")
 
 
@@ -119,7 +119,7 @@ def duran_points(u, err=None):
 def test_duran_fit_is_not_testable_without_points(fig5):
     empty = duran_points(np.array([]))
     c = ec.claim_duran_fit(fig5, empty, 2.0, 0.3)
-    assert c["verdict"].startswith(cf.UNTESTABLE) and "duran1994_points.csv has no rows" in c["verdict"]
+    assert c["verdict"].startswith(ec.UNTESTABLE) and "duran1994_points.csv has no rows" in c["verdict"]
 
 
 def test_duran_fit_follows_chi2_of_points_against_the_model(fig5):
@@ -135,7 +135,7 @@ def test_duran_fit_follows_chi2_of_points_against_the_model(fig5):
 
 def test_cooke_order_of_magnitude_with_and_without_points(fig4):
     empty = pd.DataFrame(columns=["t_s", "z_cm", "z_err_cm", "phi", "source", "figure", "method"])
-    assert ec.claim_cooke(fig4, empty, 1.0)["verdict"].startswith(cf.UNTESTABLE)
+    assert ec.claim_cooke(fig4, empty, 1.0)["verdict"].startswith(ec.UNTESTABLE)
     z = float(height(Scene(**FIG3, phi=4.0), 60.0, "linearised", "corrected"))
     pts = pd.DataFrame({"t_s": [60.0], "z_cm": [z], "z_err_cm": [np.nan], "phi": [4.0], "source": ["s"],
                         "figure": ["Fig. 0"], "method": ["digitised: synthetic"]})
@@ -156,7 +156,7 @@ def test_threshold_claim_follows_the_apparent_threshold_at_one_hour():
     obs = obs_rows({"printed": (1.0, True, True), "corrected": (3.0, False, True)})
     assert ec.claim_threshold_observational(obs, 3.3, 3600.0, 0.2)["verdict"] == "printed: contradicted; corrected: supported"
     obs = obs_rows({"printed": (np.nan, False, False), "corrected": (2.0, False, True)})
-    assert ec.claim_threshold_observational(obs, 3.3, 3600.0, 0.2)["verdict"] == cf.CONTRADICTED
+    assert ec.claim_threshold_observational(obs, 3.3, 3600.0, 0.2)["verdict"] == ec.CONTRADICTED
 
 
 def test_threshold_claim_on_the_library_numbers():
@@ -164,7 +164,7 @@ def test_threshold_claim_on_the_library_numbers():
     res = apparent_threshold(Scene(**FIG5, phi=1.0), 3600.0, 1.5, "linearised", "corrected")
     obs = obs_rows({"printed": (1.0, True, True), "corrected": (float(res.phi), False, True)})
     c = ec.claim_threshold_observational(obs, 3.3, 3600.0, 0.2)
-    assert f"φ_app = {cf.fmt(res.phi)}" in c["corrected"][0]
+    assert f"φ_app = {markdown.fmt(res.phi)}" in c["corrected"][0]
 
 
 def test_negative_effective_density_is_flagged_for_printed_C(fig5, fig4):
@@ -188,4 +188,4 @@ def test_the_document_has_every_row_and_no_unformatted_number(fig2, fig4, fig5):
 
 
 def test_fmt_uses_four_significant_digits():
-    assert cf.fmt(3.14159) == "3.142" and cf.fmt(1.234e-5) == "1.234e-05" and cf.fmt(float("nan")) == "nan"
+    assert markdown.fmt(3.14159) == "3.142" and markdown.fmt(1.234e-5) == "1.234e-05" and markdown.fmt(float("nan")) == "nan"

@@ -40,6 +40,7 @@ EXPERIMENTAL_DATA = "workflow/scripts/common/experimental_data.py"  # loads and 
 EXPERIMENTAL_OVERLAY = "workflow/scripts/common/experimental_overlay.py"  # data/ points on Figs. 4 and 5
 REFERENCE_MODEL = "workflow/scripts/common/reference_model.py"  # the model at 50 digits (mpmath)
 METHOD_STATUS = "workflow/scripts/common/method_status.py"  # ok / inaccurate / failed
+MARKDOWN = "workflow/scripts/common/markdown.py"  # numbers and tables of the generated .md files
 
 
 def _library_sources():

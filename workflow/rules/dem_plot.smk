@@ -1,5 +1,11 @@
-# DEM figures, drawn from the committed data in data/dem/ (written by `snakemake dem`); no
-# rule produces data/dem/, so drawing them never runs the engine.
+# DEM figures and result tables, drawn from the committed data in data/dem/ (written by
+# `snakemake dem`); no rule produces data/dem/, so drawing them never runs the engine.
+#
+#   data/dem/ -> rule plot_dem_X -> figures/dem_X.png|pdf|csv
+#   figures/dem_fields.csv -> rule tabulate_dem_summary -> figures/dem_summary.md (docs/dem.md)
+#                          -> rule tabulate_dem_convergence -> figures/dem_convergence.md
+#   figures/dem_cost.csv -> rule tabulate_dem_cost -> figures/dem_cost.md
+#   data/dem/runs.csv -> rule tabulate_dem_scan -> figures/dem_scan.md
 
 DEM_DATA = "data/dem"
 DEM_TRAJECTORIES = sorted(str(p) for p in Path(DEM_DATA, "trajectories").glob("*.csv") if not p.name.endswith(".start.csv"))
@@ -63,3 +69,70 @@ rule plot_dem_cost:
         ENV
     script:
         "../scripts/plot_dem_cost.py"
+
+
+rule tabulate_dem_summary:
+    """Every bed and phi: seed means of the rise, the climb and the fields, with standard errors."""
+    input:
+        fields="figures/dem_fields.csv",
+        tables=TABLES,
+        markdown=MARKDOWN,
+    output:
+        "figures/dem_summary.md",
+    log:
+        "logs/tabulate/dem_summary.log",
+    conda:
+        ENV
+    script:
+        "../scripts/tabulate_dem_summary.py"
+
+
+rule tabulate_dem_convergence:
+    """The reference bed's largest phi in every stiffness and timestep, each against the bed it refines."""
+    input:
+        fields="figures/dem_fields.csv",
+        tables=TABLES,
+        markdown=MARKDOWN,
+    output:
+        "figures/dem_convergence.md",
+    params:
+        reference="2d",  # the sweep whose largest phi the convergence variants repeat
+    log:
+        "logs/tabulate/dem_convergence.log",
+    conda:
+        ENV
+    script:
+        "../scripts/tabulate_dem_convergence.py"
+
+
+rule tabulate_dem_cost:
+    """Standard errors of the rise velocity and T_far against the grain-steps they cost."""
+    input:
+        cost="figures/dem_cost.csv",
+        tables=TABLES,
+        markdown=MARKDOWN,
+    output:
+        "figures/dem_cost.md",
+    log:
+        "logs/tabulate/dem_cost.log",
+    conda:
+        ENV
+    script:
+        "../scripts/tabulate_dem_cost.py"
+
+
+rule tabulate_dem_scan:
+    """The drive scan's points: rise velocity and climb of each."""
+    input:
+        runs=f"{DEM_DATA}/runs.csv",
+        tables=TABLES,
+        markdown=MARKDOWN,
+        dem_data="workflow/scripts/common/dem_data.py",
+    output:
+        "figures/dem_scan.md",
+    log:
+        "logs/tabulate/dem_scan.log",
+    conda:
+        ENV
+    script:
+        "../scripts/tabulate_dem_scan.py"

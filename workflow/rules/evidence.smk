@@ -22,9 +22,8 @@ EVIDENCE_FILES = {
     "cooke_facts": "data/cooke1996_facts.yaml",
     "claims_quotes": "data/paper_claims.yaml",  # the paper's words of each claims-table row
 }
-# The claims table's sections (workflow/scripts/tabulate_claims.py assembles them) and their formatting.
+# The claims table's sections (workflow/scripts/tabulate_claims.py assembles them).
 CLAIMS_SECTIONS = [
-    "workflow/scripts/common/claims_format.py",
     "workflow/scripts/common/claims_paper.py",
     "workflow/scripts/common/claims_dem.py",
 ]
@@ -158,6 +157,7 @@ rule tabulate_claims:
         EVIDENCE_SCHEMAS,
         tables=TABLES,
         loader=EXPERIMENTAL_DATA,
+        markdown=MARKDOWN,
         sections=CLAIMS_SECTIONS,
         fig2_tau="figures/fig2_tau.csv",
         fig4_height="figures/fig4_height.csv",

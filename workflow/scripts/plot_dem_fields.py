@@ -19,7 +19,10 @@ profiles = pd.read_csv(snakemake.input.profiles).merge(runs[["run", "geometry", 
 runs["shell_T_ratio"] = runs["T_shell_erg"] / runs["T_far_erg"]
 runs["intruder_T_ratio"] = runs["T_intruder_erg"] / runs["T_far_erg"]
 runs["density_deficit"] = 1.0 - runs["nu_shell"] / runs["nu_far"]
-ratios = ["shell_T_ratio", "intruder_T_ratio", "density_deficit", "T_far_erg", "nu_far"]
+runs["climb_d"] = runs["rise_height_cm"] / (2 * runs["r_F"])  # in grain diameters
+# the rise velocity and the climb are not drawn here (dem_rise draws z(t)) but tabulated with the
+# fields, one row per bed and phi (rule tabulate_dem_summary)
+ratios = ["shell_T_ratio", "intruder_T_ratio", "density_deficit", "T_far_erg", "nu_far", "rise_velocity_cm_s", "climb_d"]
 means = seed_means(runs, ratios)
 
 fig, axes = start_figure(snakemake, layout="fixed", margins={"left": 0.08, "wspace": 0.25, "hspace": 0.42, "top": 0.87},
@@ -38,7 +41,7 @@ log_axis(axes[0, 0].xaxis, powers=False)
 for ax in axes[0]:
     ax.legend(loc="upper right", fontsize=8)
 
-markers = {"2d": "o", "2d_walls": "s", "3d": "^"}  # the convergence variants are in the CSV and README
+markers = {"2d": "o", "2d_walls": "s", "3d": "^"}  # the other variants: in the CSV and figures/dem_summary.md
 quantities = [("shell_T_ratio", "T_shell / T_far", "-"), ("intruder_T_ratio", "T_intruder / T_far", ":")]
 for j, (geometry, rows) in enumerate(means[means["geometry"].isin(markers)].groupby("geometry", sort=False)):
     marker = markers[geometry]

@@ -10,8 +10,8 @@ perturbs it to show that each verdict can change).
 import numpy as np
 
 from brazilnut import EXPANSION_FORMS
-from common.claims_format import (CONTRADICTED, SUPPORTED, UNTESTABLE, cell, fmt, phi_list, pm, quoted, table_header,
-                                  table_row)
+from common.claims_paper import CONTRADICTED, SUPPORTED, UNTESTABLE
+from common.markdown import cell, fmt, phi_list, pm, quoted, table_header, table_row
 from common.dem_validation import shape, shape_chi2, summary
 
 

@@ -16,7 +16,10 @@ from brazilnut import (EXPANSION_FORMS, FIELDS, SCENE_KEYS, Scene, expansion_C, 
                        settling_velocity, temperature_difference, temperature_ratio)
 from brazilnut.motion import density_contrast
 from brazilnut.temperature import decay_rates
-from common.claims_format import CONTRADICTED, SUPPORTED, UNTESTABLE, cell, fmt, quoted, table_header, table_row
+from common.markdown import cell, fmt, quoted, table_header, table_row
+
+# A claim's verdict (every section of the claims table judges in these words).
+SUPPORTED, CONTRADICTED, UNTESTABLE = "supported", "contradicted", "not testable here"
 
 
 # ---------------------------------------------------------------- scenes and rows

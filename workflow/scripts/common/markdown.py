@@ -1,16 +1,11 @@
-"""How figures/claims.md writes things: the verdict words, numbers, cells and table rows.
-
-Every section of the claims table (common/claims_paper.py, common/claims_dem.py) formats
-through these, so that a number reads the same in every section and a test of the format
-tests all of them.
+"""How the generated Markdown documents write numbers, cells and table rows: figures/claims.md
+(common/claims_*.py) and the result tables of the docs (tabulate_*.py), so that a number reads
+the same everywhere and a test of the format tests all of them.
 """
 
 import math
 
 import numpy as np
-
-SUPPORTED, CONTRADICTED, UNTESTABLE = "supported", "contradicted", "not testable here"
-
 
 def fmt(x, digits=4):
     """A number for the table: 4 significant digits, nan/inf spelled out."""
@@ -53,3 +48,19 @@ def table_header(*names):
 def table_row(*cells):
     """One Markdown table row of already formatted cells."""
     return "| " + " | ".join(str(c) for c in cells) + " |"
+
+
+def measured(x, se):
+    """A measurement 'x ± se' with se to 2 significant digits and x to the same decimal place
+    (x to 3 significant digits where there is no standard error, as for one seed)."""
+    if not (np.isfinite(se) and se > 0):
+        return fmt(x, 3)
+    decimals = max(0, 1 - math.floor(math.log10(se)))
+    return f"{x:.{decimals}f} ± {se:.{decimals}f}"
+
+
+def document(title, about, header, rows):
+    """A generated result table as a whole Markdown file: its title, where its numbers come from
+    (about: lines of prose), the table, and a trailing newline."""
+    lines = [f"# {title}", "", *about, ""] + table_header(*header) + [table_row(*r) for r in rows]
+    return "\n".join(lines) + "\n"

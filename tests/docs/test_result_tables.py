@@ -1,0 +1,207 @@
+"""The result tables the docs show (every figures/*.md but the claims table) are written by a
+rule from a CSV: every number in a committed table is the one its CSV gives, to the digits the
+table prints, and every row of the CSV it tabulates is there once.
+
+What each column means is stated here, in SPECS, independently of the scripts that write the
+tables: a column the script fills from the wrong CSV column, a table left stale after its CSV
+moved, or a row dropped, fails. Tolerance: a printed number is its value rounded to the digits
+shown, so it may differ from the CSV's by half a unit in its last digit, and no more (1e-9 of
+that half unit is allowed on top: the decimal bound itself is not exact in binary).
+"""
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+GENERATED = sorted(p.stem for p in (ROOT / "figures").glob("*.md") if p.name != "claims.md")
+
+
+def ratios(fields):
+    return fields[fields["kind"] == "ratios"]
+
+
+def convergence_beds(fields):
+    """The 2D periodic beds at the 2d sweep's largest phi: the convergence study's beds."""
+    means = ratios(fields)
+    phi = means.loc[means["geometry"] == "2d", "phi"].max()
+    return means[(means["phi"] == phi) & (means["D"] == 2) & (means["sides"] == "periodic")]
+
+
+def seed_mean(column):
+    """A measured cell: the seed mean and its standard error."""
+    return lambda r: (r[column], r[f"{column}_sem"])
+
+
+SUMMARY_MEASURED = {"rise velocity [cm/s]": seed_mean("rise_velocity_cm_s"), "climb [d]": seed_mean("climb_d"),
+                    "T_far [erg]": seed_mean("T_far_erg"), "ν_far": seed_mean("nu_far"),
+                    "T_shell/T_far": seed_mean("shell_T_ratio")}
+
+# table -> the CSV, its rows the table shows, the key columns that find a table row's CSV row,
+# and what every other column is: text, a number, or a measurement (value, standard error).
+SPECS = {
+    "dem_summary": dict(
+        csv="figures/dem_fields.csv", rows=ratios, key={"bed": "geometry", "φ": "phi"},
+        text={"sides": "sides"},
+        number={"D": lambda r: r["D"], "kn [10⁶ dyn/cm]": lambda r: r["kn"] / 1e6, "dt [t_c]": lambda r: r["dt_fraction"],
+                "seeds": lambda r: r["n_seeds"]},
+        measured={**SUMMARY_MEASURED, "1 − ν_shell/ν_far": seed_mean("density_deficit"),
+                  "T_intruder/T_far": seed_mean("intruder_T_ratio")}),
+    "dem_convergence": dict(
+        csv="figures/dem_fields.csv", rows=convergence_beds, key={"bed": "geometry"}, text={},
+        number={"kn [10⁶ dyn/cm]": lambda r: r["kn"] / 1e6, "dt [t_c]": lambda r: r["dt_fraction"],
+                "seeds": lambda r: r["n_seeds"]},
+        measured=SUMMARY_MEASURED),
+    "dem_cost": dict(
+        csv="figures/dem_cost.csv", rows=lambda t: t,
+        key={"bed": "geometry", "seeds": "n_seeds", "fraction of the run": "time_fraction"}, text={},
+        number={"φ": lambda r: r["phi"], "simulated [s]": lambda r: r["sim_time_used_s"],
+                "grain-steps": lambda r: r["grain_steps"], "core minutes": lambda r: r["wall_s"] / 60.0,
+                "its relative SE": None},  # two columns of this name: checked in test_cost_relative_errors
+        measured={"rise velocity [cm/s]": lambda r: (r["rise_velocity_cm_s"], r["rise_velocity_sem"]),
+                  "T_far [erg]": lambda r: (r["T_far_erg"], r["T_far_sem"])}),
+    "dem_scan": dict(
+        csv="data/dem/runs.csv", rows=lambda t: t[t["geometry"].str.startswith("scan_")], key={"run": "run"},
+        text={},
+        number={"f [Hz]": lambda r: r["f_hz"], "Γ": lambda r: r["Gamma"], "φ": lambda r: r["phi"],
+                "simulated [s]": lambda r: r["sim_time_s"], "climb [d]": lambda r: r["rise_height_cm"] / (2 * r["r_F"])},
+        measured={"rise velocity [cm/s]": lambda r: (r["rise_velocity_cm_s"], r["rise_velocity_err"])}),
+}
+
+
+# ---------------------------------------------------------------- reading a table back
+NUMBER = re.compile(r"^[+-]?\d+(?:\.(\d+))?(?:e([+-]?\d+))?$")
+
+
+def number(text):
+    """A printed number and half a unit of its last digit: '0.245' -> (0.245, 0.0005)."""
+    m = NUMBER.match(text.strip())
+    assert m, f"not a number: {text!r}"
+    decimals, exponent = len(m.group(1) or ""), int(m.group(2) or 0)
+    return float(text), 0.5 * 10.0 ** (exponent - decimals)
+
+
+def measurement(text):
+    """'x ± se (+z SE)' -> ((x, half unit), (se, half unit) or None, (z, half unit) or None)."""
+    m = re.match(r"^(\S+)(?: ± (\S+))?(?: \((\S+) SE\))?$", text.strip())
+    assert m, f"not a measurement: {text!r}"
+    return tuple(number(g) if g else None for g in m.groups())
+
+
+def close(printed, value):
+    x, half = printed
+    return abs(x - float(value)) <= half * (1 + 1e-9)
+
+
+def markdown_table(path):
+    """The header and the rows (lists of cells) of the one table in a generated .md file."""
+    lines = [l for l in path.read_text(encoding="utf-8").splitlines() if l.startswith("|")]
+    split = lambda l: [c.strip() for c in l.strip().strip("|").split("|")]
+    assert re.fullmatch(r"\|(---\|)+", lines[1]), f"{path.name}: the second table line is not the header rule"
+    return split(lines[0]), [split(l) for l in lines[2:]]
+
+
+def table_and_csv(name):
+    spec = SPECS[name]
+    header, cells = markdown_table(ROOT / "figures" / f"{name}.md")
+    source = spec["rows"](pd.read_csv(ROOT / spec["csv"]))
+    return spec, header, cells, source
+
+
+def csv_row(spec, header, cells, source):
+    """The one CSV row a table row shows, found by the table's key columns: the same text, and
+    of the numbers within rounding the nearest (a key printed "1" is 1, not 0.75)."""
+    pick, distance = np.ones(len(source), dtype=bool), np.zeros(len(source))
+    for head, column in spec["key"].items():
+        cell = cells[header.index(head)]
+        if not pd.api.types.is_numeric_dtype(source[column]):
+            pick &= (source[column] == cell).to_numpy()
+        else:
+            x, half = number(cell)
+            off = np.abs(source[column].to_numpy(float) - x) / half
+            pick &= off <= 1 + 1e-9
+            distance += off
+    nearest = pick & (distance == distance[pick].min()) if pick.any() else pick
+    assert nearest.sum() == 1, f"{dict(zip(header, cells))}: {nearest.sum()} CSV rows match its key"
+    return source[nearest].iloc[0]
+
+
+# ---------------------------------------------------------------- the checks
+def test_every_generated_table_is_checked_here_and_written_by_its_rule():
+    assert GENERATED, "no generated tables in figures/"
+    assert set(GENERATED) == set(SPECS), "a generated table without a check here, or a check without its table"
+    rules = "\n".join(p.read_text() for p in (ROOT / "workflow" / "rules").glob("*.smk"))
+    for name in GENERATED:
+        rule = re.search(rf"^rule tabulate_{name}:\n(.*?)(?=^rule |\Z)", rules, re.M | re.S)
+        assert rule, f"no rule tabulate_{name}"
+        assert f'"figures/{name}.md"' in rule.group(1), f"rule tabulate_{name} does not name figures/{name}.md"
+        assert f"../scripts/tabulate_{name}.py" in rule.group(1)
+
+
+@pytest.mark.parametrize("name", sorted(SPECS))
+def test_every_row_of_the_csv_is_in_the_table_once(name):
+    spec, header, cells, source = table_and_csv(name)
+    assert len(cells) == len(source), f"{name}: {len(cells)} table rows for {len(source)} CSV rows"
+    found = [csv_row(spec, header, row, source).name for row in cells]
+    assert sorted(found) == sorted(source.index)
+
+
+@pytest.mark.parametrize("name", sorted(SPECS))
+def test_every_number_in_the_table_is_the_one_its_csv_gives(name):
+    spec, header, cells, source = table_and_csv(name)
+    checked = set(spec["key"]) | set(spec["text"]) | set(spec["number"]) | set(spec["measured"]) | {"against"}
+    assert set(header) <= checked, f"{name}: columns nobody checks: {set(header) - checked}"
+    for row in cells:
+        r = csv_row(spec, header, row, source)
+        for head, column in spec["text"].items():
+            assert row[header.index(head)] == r[column]
+        for head, value in spec["number"].items():
+            if value is not None:
+                assert close(number(row[header.index(head)]), value(r)), (name, r.get("geometry", r.name), head)
+        for head, value in spec["measured"].items():
+            x, se = value(r)
+            printed, printed_se, _ = measurement(row[header.index(head)])
+            assert close(printed, x), (name, r.get("geometry", r.name), head)
+            if printed_se is None:
+                assert not (np.isfinite(se) and se > 0), f"{name} {head}: an error the table does not show"
+            else:
+                assert close(printed_se, se), (name, r.get("geometry", r.name), head, "standard error")
+
+
+def test_cost_relative_errors_are_the_standard_errors_over_the_means():
+    spec, header, cells, source = table_and_csv("dem_cost")
+    where = [i for i, h in enumerate(header) if h == "its relative SE"]
+    assert [header[i - 1] for i in where] == ["rise velocity [cm/s]", "T_far [erg]"]
+    for row in cells:
+        r = csv_row(spec, header, row, source)
+        assert close(number(row[where[0]]), r["rise_velocity_sem"] / abs(r["rise_velocity_cm_s"]))
+        assert close(number(row[where[1]]), r["T_far_sem"] / abs(r["T_far_erg"]))
+
+
+def test_convergence_shifts_are_differences_from_the_coarser_bed_in_combined_standard_errors():
+    """Each bed but the coarsest is compared with a bed that differs from it in kn or in the
+    timestep alone and is coarser (lower kn, or a longer step); the bracket is
+    (x - x_against) / sqrt(se^2 + se_against^2)."""
+    spec, header, cells, source = table_and_csv("dem_convergence")
+    by_bed = source.set_index("geometry")
+    compared = 0
+    for row in cells:
+        r = csv_row(spec, header, row, source)
+        against = row[header.index("against")]
+        if against == "—":
+            assert r["kn"] == source["kn"].min() and r["dt_fraction"] == source["dt_fraction"].max()
+            continue
+        ref = by_bed.loc[against]
+        softer = r["dt_fraction"] == ref["dt_fraction"] and ref["kn"] < r["kn"]
+        longer = r["kn"] == ref["kn"] and ref["dt_fraction"] > r["dt_fraction"]
+        assert softer or longer, f"{r['geometry']} against {against}: not a coarser bed differing in one key"
+        for head, value in spec["measured"].items():
+            (x, se), (x0, se0) = value(r), value(ref)
+            _, _, z = measurement(row[header.index(head)])
+            assert z is not None and close(z, (x - x0) / math.hypot(se, se0)), (r["geometry"], head)
+            compared += 1
+    assert compared, "no bed compared with another"
