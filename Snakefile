@@ -36,6 +36,7 @@ if "methods" in config:
     include: "workflow/rules/methods.smk"
 
     OTHER += ["speed_accuracy", "stability_map"]
+    EXTRA += ["figures/speed_accuracy.md", "figures/stability_map.md"]
 
 # Evidence (README, *Which claims survive*): what the replication says about the claims.
 if "evidence" in config:

@@ -37,6 +37,14 @@ def seed_mean(column):
     return lambda r: (r[column], r[f"{column}_sem"])
 
 
+def map_counts(grid):
+    """The stability map's points per method, field and D by status, and the largest relative
+    error of those that have one."""
+    count = lambda status: ("status", lambda s: int((s == status).sum()))
+    return grid.groupby(["method", "field", "D"]).agg(
+        ok=count("ok"), inaccurate=count("inaccurate"), failed=count("failed"), largest=("rel_error", "max")).reset_index()
+
+
 SUMMARY_MEASURED = {"rise velocity [cm/s]": seed_mean("rise_velocity_cm_s"), "climb [d]": seed_mean("climb_d"),
                     "T_far [erg]": seed_mean("T_far_erg"), "ν_far": seed_mean("nu_far"),
                     "T_shell/T_far": seed_mean("shell_T_ratio")}
@@ -46,7 +54,7 @@ SUMMARY_MEASURED = {"rise velocity [cm/s]": seed_mean("rise_velocity_cm_s"), "cl
 SPECS = {
     "dem_summary": dict(
         csv="figures/dem_fields.csv", rows=ratios, key={"bed": "geometry", "φ": "phi"},
-        text={"sides": "sides"},
+        text={"sides": lambda r: r["sides"]},
         number={"D": lambda r: r["D"], "kn [10⁶ dyn/cm]": lambda r: r["kn"] / 1e6, "dt [t_c]": lambda r: r["dt_fraction"],
                 "seeds": lambda r: r["n_seeds"]},
         measured={**SUMMARY_MEASURED, "1 − ν_shell/ν_far": seed_mean("density_deficit"),
@@ -64,6 +72,18 @@ SPECS = {
                 "its relative SE": None},  # two columns of this name: checked in test_cost_relative_errors
         measured={"rise velocity [cm/s]": lambda r: (r["rise_velocity_cm_s"], r["rise_velocity_sem"]),
                   "T_far [erg]": lambda r: (r["T_far_erg"], r["T_far_sem"])}),
+    "speed_accuracy": dict(
+        csv="figures/speed_accuracy.csv", rows=lambda t: t,
+        key={"quantity": "quantity", "method": "method", "setting": "setting"},
+        text={"worst at": lambda r: r["worst_at"], "Pareto front": lambda r: "yes" if r["pareto"] else ""},
+        number={"seconds per scene": lambda r: r["seconds"], "worst relative error": lambda r: r["rel_error"],
+                "failures": lambda r: r["failures"], "scenes": lambda r: r["n_scenes"]},
+        measured={}),
+    "stability_map": dict(
+        csv="figures/stability_map.csv", rows=map_counts, key={"method": "method", "field": "field", "D": "D"}, text={},
+        number={"ok": lambda r: r["ok"], "inaccurate": lambda r: r["inaccurate"], "failed": lambda r: r["failed"],
+                "largest relative error": lambda r: r["largest"]},
+        measured={}),
     "dem_scan": dict(
         csv="data/dem/runs.csv", rows=lambda t: t[t["geometry"].str.startswith("scan_")], key={"run": "run"},
         text={},
@@ -157,8 +177,8 @@ def test_every_number_in_the_table_is_the_one_its_csv_gives(name):
     assert set(header) <= checked, f"{name}: columns nobody checks: {set(header) - checked}"
     for row in cells:
         r = csv_row(spec, header, row, source)
-        for head, column in spec["text"].items():
-            assert row[header.index(head)] == r[column]
+        for head, value in spec["text"].items():
+            assert row[header.index(head)] == value(r), (name, head)
         for head, value in spec["number"].items():
             if value is not None:
                 assert close(number(row[header.index(head)]), value(r)), (name, r.get("geometry", r.name), head)

@@ -1,6 +1,6 @@
 # Methods stage: the closed form against the naive transcription and the numerical
-# solvers of brazilnut.numerics, as a speed/accuracy chart and a stability map (README,
-# *Methods*). Included by the Snakefile when the config has its block `methods:`.
+# solvers of brazilnut.numerics, as a speed/accuracy chart and a stability map
+# (docs/methods.md). Included by the Snakefile when the config has its block `methods:`.
 #
 #   mpmath reference (cached; never calls the library), rules reference_X:
 #       results/reference/speed_accuracy_tau.csv, speed_accuracy_z.csv   (chart scenes)
@@ -9,6 +9,7 @@
 #       results/speed_accuracy.csv                                      (timings: not byte-stable)
 #       results/stability_map_D{D}.csv
 #   figures, rules plot_X: figures/speed_accuracy.{png,pdf,csv}, figures/stability_map.{png,pdf,csv}
+#   their numbers, rules tabulate_X: figures/speed_accuracy.md, figures/stability_map.md (docs/methods.md)
 #
 # The scenes (and the map's grid) are in config/config.yaml under `methods:`, checked by
 # the schema like every scene; the methods' own settings (what is swept, repeats, caps)
@@ -184,3 +185,37 @@ rule plot_stability_map:
         ENV
     script:
         "../scripts/plot_stability_map.py"
+
+
+rule tabulate_speed_accuracy:
+    """Every method and setting of the chart: seconds per scene, worst relative error."""
+    input:
+        chart="figures/speed_accuracy.csv",
+        tables=TABLES,
+        markdown=MARKDOWN,
+    output:
+        "figures/speed_accuracy.md",
+    log:
+        "logs/tabulate/speed_accuracy.log",
+    conda:
+        ENV
+    script:
+        "../scripts/tabulate_speed_accuracy.py"
+
+
+rule tabulate_stability_map:
+    """Points of the map where each method, field and D is ok, inaccurate or failed."""
+    input:
+        map="figures/stability_map.csv",
+        tables=TABLES,
+        markdown=MARKDOWN,
+    output:
+        "figures/stability_map.md",
+    params:
+        ok_rtol=STABILITY["ok_rtol"],
+    log:
+        "logs/tabulate/stability_map.log",
+    conda:
+        ENV
+    script:
+        "../scripts/tabulate_stability_map.py"
