@@ -1,7 +1,7 @@
 # brazilnut: every figure of Trujillo & Herrmann, Physica A 330 (2003) 519, from
 # config/config.yaml. `snakemake --cores all` builds them all, `... paper` the paper's five.
 # Stages: workflow/rules/evaluate.smk (results/*.csv), plot.smk (figures/*), and the optional
-# methods.smk and evidence.smk. Adding a figure: README.md, *Adding a figure*.
+# methods.smk and evidence.smk. Adding a figure: docs/workflow.md, *Adding a figure*.
 
 from snakemake.utils import min_version
 
@@ -30,7 +30,7 @@ EXTRA = []  # other files `all` builds
 
 # Optional stages, each switched on by its block in the config (the scenes are there,
 # the stage's own settings in its rules file) and adding its figures to `all`.
-# Methods (README, *Methods*): speed/accuracy chart and stability map.
+# Methods (docs/methods.md): speed/accuracy chart and stability map.
 if "methods" in config:
 
     include: "workflow/rules/methods.smk"
@@ -38,7 +38,7 @@ if "methods" in config:
     OTHER += ["speed_accuracy", "stability_map"]
     EXTRA += ["figures/speed_accuracy.md", "figures/stability_map.md"]
 
-# Evidence (README, *Which claims survive*): what the replication says about the claims.
+# Evidence (docs/evidence.md): what the replication says about the claims.
 if "evidence" in config:
 
     include: "workflow/rules/evidence.smk"

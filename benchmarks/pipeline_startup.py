@@ -1,4 +1,4 @@
-"""Pipeline speed against its floor (README, *Benchmarks*): prints ratios, asserts nothing.
+"""Pipeline speed against its floor (docs/workflow.md, *Benchmark*): prints ratios, asserts nothing.
 
     .venv/bin/python benchmarks/pipeline_startup.py [--repeats 3]
 

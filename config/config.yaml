@@ -96,7 +96,7 @@ fig5_settling:
   expansion: [printed, corrected]
   phi_c: 3.3             # Duran et al.'s size threshold, marked on the plot (Sec. V)
 
-# Evidence (README, *Which claims survive*; workflow/rules/evidence.smk): the threshold argument, sensitivity,
+# Evidence (docs/evidence.md; workflow/rules/evidence.smk): the threshold argument, sensitivity,
 # model error and the claims table figures/claims.md. Experimental data (fixed files, not
 # parameters): data/README.md; Fig. 4 and Fig. 5 overlay their points when they have rows.
 evidence:
@@ -171,7 +171,7 @@ evidence:
     sensitivity_phi: [4.0, 8.0, 16.0]  # phi at which the sensitivity summary compares u_s
 
 
-# The model against the DEM (README, "The model against the DEM"; workflow/rules/dem_validation.smk):
+# The model against the DEM (docs/dem-validation.md; workflow/rules/dem_validation.smk):
 # the library at each DEM run's measured scene (T0 = T_far, nu = nu_far, N = grains of the bed,
 # r0 = the shell the DEM measured in) and the claims table's section "Against the DEM". Needs the
 # blocks dem: (the committed data/dem/) and evidence: (the claims table).
@@ -183,7 +183,7 @@ dem_validation:
   shape_reference_phi: 4.0 # D = 2: u_s(phi) / u_s(phi = 4), model and DEM alike
   se_criterion: 2.0        # the criteria's tolerance, in combined standard errors
   fit_chi2_max: 2.0        # "fits well": chi^2 / n over the variant's phi (as evidence.claims)
-# Methods (README, *Methods*; workflow/rules/methods.smk): the scenes of the speed/accuracy chart and
+# Methods (docs/methods.md; workflow/rules/methods.smk): the scenes of the speed/accuracy chart and
 # of the stability map. The methods' own settings (tolerances swept, repeats, work caps)
 # are in methods.smk; the scenes are here and checked by the schema like every other.
 methods:
@@ -242,7 +242,7 @@ dem:
     depth: 14              # layers poured; >= 3 intruder diameters (12 at phi = 4)
     sides: periodic        # no side walls: no wall-driven convection
     floor: rough           # a layer of grains glued to the vibrated floor
-    f_hz: 10.0             # chosen from the scan below (README, "The DEM stage"): the fastest
+    f_hz: 10.0             # chosen from the scan below (docs/dem.md): the fastest
     Gamma: 2.5             #   climb of the phi = 4 intruder; Gamma = A (2 pi f)^2 / g (A = 3.1 d)
     sim_time_s: 5.0        # vibrated time, after settle_time_s of settling (the rise takes ~2 s)
     settle_time_s: 0.3
@@ -280,7 +280,7 @@ dem:
       seeds: [1, 2, 3, 4, 5]
     3d:                    # only in D = 3 does the model's u_s have consistent units; a small
       D: 3                 #   periodic box (8 x 8 grains, 8 layers: ~290 grains) and phi <= 2,
-      width: 8             #   so that the sweep fits in its time (README, "The DEM stage")
+      width: 8             #   so that the sweep fits in its time (docs/dem.md)
       depth: 8
       sim_time_s: 4.0
       phi: [1.0, 1.5, 2.0]

@@ -1,4 +1,4 @@
-"""Hard cases (README, *The closed form, rearranged so that it does not fail*), each against the 50-digit reference (workflow/scripts/common/reference_model.py).
+"""Hard cases (docs/library.md, *The closed form, rearranged so that it does not fail*), each against the 50-digit reference (workflow/scripts/common/reference_model.py).
 
 A naive float64 transcription of the printed formulas fails every one of these:
 T1(0) - T2(0) cancels for nearly elastic grains; 1 - e^2 cancels as e -> 1; the 3D

@@ -1,4 +1,4 @@
-"""Limits and invariances of the model (the README's *The library* and *Errata*)."""
+"""Limits and invariances of the model (docs/library.md and docs/errata.md)."""
 import math
 
 import numpy as np

@@ -39,7 +39,7 @@ def test_3d_radial_functions_are_half_order_modified_bessel_functions(x):
 @pytest.mark.parametrize("D", [2, 3])
 @pytest.mark.parametrize("x", ["1e-8", "0.5", "3", "25"])
 def test_radial_functions_obey_derivative_convention(D, x):
-    # I1 = I0', K1 = -K0' (2D Bessel identities; 3D the README's convention, *Conventions where the paper is silent or inconsistent*)
+    # I1 = I0', K1 = -K0' (2D Bessel identities; 3D the convention of docs/library.md, *Conventions where the paper is silent or inconsistent*)
     x = mp.mpf(x)
     _, i1, _, k1 = mpref.radial(D, x)
     assert mp.almosteq(mp.diff(lambda s: mpref.radial(D, s)[0], x), i1, rel_eps=mp.mpf(10) ** -35)

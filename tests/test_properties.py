@@ -68,7 +68,7 @@ def _relative_decay_rate_gap(kw, field):
     """|lambda_F - lambda_I| / lambda_F from the reference (inf for e = 1: no crossing there).
 
     Delta T is proportional to h(lambda_F r_I) - h(lambda_I r_I), which cancels as the gap
-    closes: its relative error grows like eps / gap, the ill-conditioned case of the README's *The closed form, rearranged*.
+    closes: its relative error grows like eps / gap, the ill-conditioned case of docs/library.md's *The closed form, rearranged*.
     """
     lI, lF = mpref.Ref(**kw).lambdas(field)
     return float(abs(lF - lI) / lF) if lF != 0 else float("inf")

@@ -5,7 +5,7 @@ rearranged so that it neither overflows nor cancels; ``"closed-form-naive"`` is
 :mod:`brazilnut.naive`, the printed formulas transcribed literally; ``"bvp"``,
 ``"shooting"`` and ``"finite-difference"`` are the numerical solvers of
 :mod:`brazilnut.numerics`. Every method but the closed form exists only to race and check
-it (README, *Methods*). This module sits above all three, so none of them imports it.
+it (docs/methods.md). This module sits above all three, so none of them imports it.
 """
 
 from __future__ import annotations

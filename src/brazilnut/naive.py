@@ -3,7 +3,7 @@
 ``method="closed-form-naive"`` of :func:`brazilnut.temperature_ratio`,
 :func:`brazilnut.temperature_difference` and :func:`brazilnut.temperature_profiles`.
 Use ``method="closed-form"`` for numbers; this module exists for the
-speed/accuracy chart and the stability map (README, *Methods*).
+speed/accuracy chart and the stability map (docs/methods.md).
 
 What is transcribed, for the field variable f (w = T^{1/2} for the linearised
 field, Eq. (eqw); U = T^{3/2} for the exact field, f0 = T0^{3/2}):
@@ -111,7 +111,7 @@ def profiles(scene, r, field: str = "linearised"):
 def height(scene, t, field: str = "linearised", expansion: str = "printed"):
     """z(t) [cm] from Eq. (z) transcribed literally, z = u_s (t - tau_r (1 - exp(-t / tau_r))).
 
-    With the README's conventions (*Errata*: g restored, t0 phi -> tau_r = t0 phi^{D-1}) and
+    With the conventions of docs/errata.md (g restored, t0 phi -> tau_r = t0 phi^{D-1}) and
     Delta T from this module's plain difference; the bracket cancels for t << tau_r
     (relative error ~ eps tau_r^2 / t^2). Compare brazilnut.height.
     """

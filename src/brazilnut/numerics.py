@@ -1,4 +1,4 @@
-"""Numerical solvers that race and check the closed form (README, *Methods*); not used by the figures.
+"""Numerical solvers that race and check the closed form (docs/methods.md); not used by the figures.
 
 ``method="bvp"``, ``"shooting"`` and ``"finite-difference"`` of
 :func:`brazilnut.temperature_ratio`, :func:`brazilnut.temperature_difference` and

@@ -94,7 +94,7 @@ class Scene:
     Every field except D may be a numpy array; arrays broadcast against each
     other, so one call evaluates many scenes.
 
-    Conventions where the paper is silent (README, errata table): grains are
+    Conventions where the paper is silent (docs/errata.md and docs/library.md): grains are
     spheres in both D, m_F = (4 pi / 3) rho r_F^3 and m_I = phi^3 m_F; the number
     density is n = D nu / (Omega_D r_F^D) and the volume V = N / n.
     """

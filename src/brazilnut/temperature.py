@@ -12,7 +12,7 @@ Two fields, both linear in a field variable f with f'' + (D-1)/r f' = lambda^2 f
 In both, T = f^p with p = FIELD_POWER[field].
 
 The closed form (theta), (A-), (B+), (Temp12D), (Temp22D) and their 3D
-counterparts is rearranged (derivation in the README) into
+counterparts is rearranged (derivation in docs/library.md) into
 
     f1(0) / f2(0) = R,   log R = log I(b) - log I(a) - log1p(-S),
     S = (h(b) - h(a)) x^{D-2} I(b) K(b) (1 - I(b) K(c) / (I(c) K(b))),

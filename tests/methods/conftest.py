@@ -1,4 +1,4 @@
-"""tests/methods: where each method (README, *Methods*) works, where it fails and why.
+"""tests/methods: where each method (docs/methods.md) works, where it fails and why.
 
 The 50-digit reference is workflow/scripts/common/reference_model.py (mpmath, never imports
 brazilnut), the one the stability map, the speed/accuracy chart and every other test use;

@@ -1,4 +1,4 @@
-"""Where each method fails, and why (README, *Methods*).
+"""Where each method fails, and why (docs/methods.md).
 
 Each test pins one failure of figures/stability_map.* at a scene of its own, with the
 mechanism in the docstring; references are 50-digit (workflow/scripts/common/reference_model.py).

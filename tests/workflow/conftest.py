@@ -1,4 +1,4 @@
-"""Workflow tests (README, *The workflow*). The `built` fixture builds the paper's figures once per test
+"""Workflow tests (docs/workflow.md). The `built` fixture builds the paper's figures once per test
 session in a temporary copy of the workflow; tests that only dry-run against it share it,
 tests that change files make their own copy."""
 

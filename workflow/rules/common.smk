@@ -33,7 +33,7 @@ OPTIONS = {
 
 ENV = "../envs/brazilnut.yaml"  # conda env of every rule, relative to this directory
 STYLE = "matplotlibrc"  # the committed figure style
-# Modules of workflow/scripts/common/ (README, *The workflow*); a rule lists those its script imports.
+# Modules of workflow/scripts/common/ (docs/workflow.md); a rule lists those its script imports.
 TABLES = "workflow/scripts/common/tables.py"  # scene tables and tidy CSVs: every script
 PLOTTING = "workflow/scripts/common/plotting.py"  # style, labels, reproducible saves: every plot
 EXPERIMENTAL_DATA = "workflow/scripts/common/experimental_data.py"  # loads and checks data/

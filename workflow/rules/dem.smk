@@ -1,7 +1,7 @@
 # DEM stage: a vibrated bed measured by LAMMPS (config block `dem:`), one job per
 # (geometry, phi, seed). `snakemake dem` runs the sweep and publishes its summaries into
 # data/dem/; the figures read data/dem/ only, which no rule of `all` produces, so `all`
-# never schedules an engine job (on a fresh clone too). See README, "The DEM stage".
+# never schedules an engine job (on a fresh clone too). See docs/dem.md.
 
 wildcard_constraints:
     run="|".join(map(re.escape, DEM_RUNS)) or "(?!)",

@@ -1,5 +1,5 @@
-# The model against the DEM (config block `dem_validation:`; README, "The model against the
-# DEM"): the library evaluated at every DEM run's measured scene, read from the committed
+# The model against the DEM (config block `dem_validation:`; docs/dem-validation.md): the
+# library evaluated at every DEM run's measured scene, read from the committed
 # data/dem/runs.csv (so `all` never runs the engine), then drawn. The claims table's section
 # "Against the DEM" reads the figure's CSV (rule tabulate_claims, evidence.smk).
 

@@ -1,5 +1,5 @@
-# Evidence stage: what the replication can say about the paper's claims (README, *Which
-# claims survive*). Included by the Snakefile when the config has its block `evidence:`.
+# Evidence stage: what the replication can say about the paper's claims (docs/evidence.md).
+# Included by the Snakefile when the config has its block `evidence:`.
 #
 #   config evidence.<figure> -> rule evaluate_<figure> -> results/<figure>.csv
 #                            -> rule plot_<figure> -> figures/<figure>.png|pdf|csv

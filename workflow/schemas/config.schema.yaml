@@ -183,7 +183,7 @@ $defs:
     additionalProperties: false
     required: [start, stop, num]
 
-  # ---- evidence (README, *Which claims survive*; workflow/rules/evidence.smk) -------------------------------
+  # ---- evidence (docs/evidence.md; workflow/rules/evidence.smk) -------------------------------
   evidence:
     description: "the evidence figures and the claims table"
     type: object
@@ -367,7 +367,7 @@ $defs:
     allOf:
       - {$ref: "#/$defs/scene/allOf/0"}
 
-  # ---- methods (README, *Methods*; workflow/rules/methods.smk) ---------------------------------
+  # ---- methods (docs/methods.md; workflow/rules/methods.smk) ---------------------------------
   methods:
     description: "the scenes of the speed/accuracy chart and the stability map"
     type: object

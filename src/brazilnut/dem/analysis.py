@@ -183,7 +183,7 @@ def local_fields(frames: Frames, r_I: float, r0: float):
     T_intruder is m_I |v_I - <v>|^2 / D with <v> the slab's sample mean, so it includes the
     sample mean's own variance, about T m_I / (n m_F) for n grains in the slab if the
     intruder's velocity is independent of it: a bias of order T_far at phi = 4 (m_I = 64 m_F,
-    n ~ 150), small against the measured T_intruder / T_far (README, "The DEM stage").
+    n ~ 150), small against the measured T_intruder / T_far (docs/dem.md).
     """
     D, g = frames.D, frames.grains
     mass, rad = frames.mass[g], frames.radius[g]

@@ -1,7 +1,7 @@
 """A vibrated bed for the discrete-element (DEM) measurement: grains, intruder, container, drive.
 
 CGS units, as everywhere in brazilnut: cm, g, s, erg, dyn. Grains are spheres in both
-D = 2 and D = 3 (the library's convention, Sec. II of the paper and the README's
+D = 2 and D = 3 (the library's convention, Sec. II of the paper and docs/library.md's
 conventions): mass (pi/6) rho d^3 and moment of inertia m d^2 / 10 also in a 2D bed,
 where they move in a plane. The vertical axis is y in D = 2 and z in D = 3.
 

@@ -1,1 +1,1 @@
-"""Modules that several workflow scripts import (README, *The workflow*)."""
+"""Modules that several workflow scripts import (docs/workflow.md)."""

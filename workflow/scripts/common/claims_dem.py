@@ -310,10 +310,10 @@ def render(rows, magnitude, quotes, validation):
     runs = validation.drop_duplicates("run")
     out = ["", "## Against the DEM", "",
            "A test against a simulation, not against Duran et al.'s or Cooke et al.'s data: the LAMMPS runs of "
-           f"data/dem/ ({len(runs)} runs of {runs['geometry'].nunique()} variants; README, \"The DEM stage\"), each "
+           f"data/dem/ ({len(runs)} runs of {runs['geometry'].nunique()} variants; docs/dem.md), each "
            "confronted with the model at its own measured scene (T0 = T_far, ν = ν_far, N = its grains, r0 = 2 r_I; "
            "figures/dem_validation). DEM numbers: the seeds' mean ± its standard error (SE); the model's: at each "
-           "seed's scene, averaged alike. The DEM's numbers belong to its soft contact (README, \"The DEM stage\", "
+           "seed's scene, averaged alike. The DEM's numbers belong to its soft contact (docs/dem.md, "
            "convergence); the variants at 10× stiffness are listed beside the others.", ""]
     out += table_header("#", "Claim (the paper's words)", "Criterion", "DEM", "Model", "Verdict")
     for i, c in enumerate(rows, 1):

@@ -1,4 +1,4 @@
-"""The stability map's verdict on one computed value against its 50-digit reference (README, *Methods*).
+"""The stability map's verdict on one computed value against its 50-digit reference (docs/methods.md).
 
 ok          relative error <= ok_rtol; where the exact value lies outside float64's normal
             range, the correctly signed 0 (below) or inf (above);

@@ -4,8 +4,8 @@ The one reference every comparison uses: the tests (tests/test_reference_values.
 others, as ``mpref``) and the methods stage (the speed/accuracy chart and the stability
 map, rules reference_speed_accuracy and reference_stability_map). It never imports
 ``brazilnut``: every formula is transcribed from the paper (shared/paper/
-trujillo-herrmann-2003.tex, equation labels in comments) with the conventions of the
-README (*Conventions where the paper is silent or inconsistent*), so that the library is
+trujillo-herrmann-2003.tex, equation labels in comments) with the conventions of
+docs/library.md (*Conventions where the paper is silent or inconsistent*), so that the library is
 measured against an independent evaluation:
 
 * n = D nu / (Omega_D r_F^D), V = N/n, r_I = phi r_F, r0 = r0_ratio r_I,
@@ -124,7 +124,7 @@ def radial(D, x):
 
     2D: modified Bessel functions of the first/second kind (mpmath.besseli/besselk).
     3D: i0 = sinh x/x, i1 = i0' = (x cosh x - sinh x)/x^2, k0 = e^{-x}/x,
-        k1 = -k0' = e^{-x}(1 + x)/x^2  (the README's convention for (theta3)).
+        k1 = -k0' = e^{-x}(1 + x)/x^2  (docs/library.md's convention for (theta3)).
     """
     x = mpf(x)
     if D == 2:

@@ -66,7 +66,7 @@ def read_csv(path):
 
 
 def with_scene(table, scene):
-    """The plotted table: every row with the full scene, in the column order of the README.
+    """The plotted table: every row with the full scene, in the order of SCENE_KEYS.
 
     Keys the evaluation did not depend on are not in its table; they are added here (every
     combination of their values, as the evaluation would have swept them).
@@ -106,7 +106,7 @@ def scalar_scene(scene, **override):
 
 
 def tidy(rows):
-    """DataFrame with the scene columns first, then the variants, then the rest (README order)."""
+    """DataFrame with the scene columns first, then the variants, then the rest (SCENE_KEYS' order)."""
     table = pd.DataFrame(rows) if not isinstance(rows, pd.DataFrame) else rows
     first = [k for k in SCENE_KEYS + VARIANTS if k in table]
     return table[first + [k for k in table if k not in first]]
