@@ -75,9 +75,9 @@ SPECS = {
     "speed_accuracy": dict(
         csv="figures/speed_accuracy.csv", rows=lambda t: t,
         key={"quantity": "quantity", "method": "method", "setting": "setting"},
-        text={"worst at": lambda r: r["worst_at"], "Pareto front": lambda r: "yes" if r["pareto"] else ""},
-        number={"seconds per scene": lambda r: r["seconds"], "worst relative error": lambda r: r["rel_error"],
-                "failures": lambda r: r["failures"], "scenes": lambda r: r["n_scenes"]},
+        text={"worst at": lambda r: r["worst_at"]},
+        number={"worst relative error": lambda r: r["rel_error"], "failures": lambda r: r["failures"],
+                "scenes": lambda r: r["n_scenes"]},
         measured={}),
     "stability_map": dict(
         csv="figures/stability_map.csv", rows=map_counts, key={"method": "method", "field": "field", "D": "D"}, text={},

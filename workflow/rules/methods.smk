@@ -188,7 +188,7 @@ rule plot_stability_map:
 
 
 rule tabulate_speed_accuracy:
-    """Every method and setting of the chart: seconds per scene, worst relative error."""
+    """Every method and setting of the chart: worst relative error (the timings stay in the chart)."""
     input:
         chart="figures/speed_accuracy.csv",
         tables=TABLES,
