@@ -1,7 +1,7 @@
 # brazilnut: every figure of Trujillo & Herrmann, Physica A 330 (2003) 519, from
 # config/config.yaml. `snakemake --cores all` builds them all, `... paper` the paper's five.
 # Stages: workflow/rules/evaluate.smk (results/*.csv), plot.smk (figures/*), and the optional
-# methods.smk and evidence.smk. Adding a figure: README.md, *Adding a figure*.
+# methods.smk and evidence.smk. Adding a figure: docs/workflow.md, *Adding a figure*.
 
 from snakemake.utils import min_version
 
@@ -30,14 +30,15 @@ EXTRA = []  # other files `all` builds
 
 # Optional stages, each switched on by its block in the config (the scenes are there,
 # the stage's own settings in its rules file) and adding its figures to `all`.
-# Methods (README, *Methods*): speed/accuracy chart and stability map.
+# Methods (docs/methods.md): speed/accuracy chart and stability map.
 if "methods" in config:
 
     include: "workflow/rules/methods.smk"
 
     OTHER += ["speed_accuracy", "stability_map"]
+    EXTRA += ["figures/speed_accuracy.md", "figures/stability_map.md"]
 
-# Evidence (README, *Which claims survive*): what the replication says about the claims.
+# Evidence (docs/evidence.md): what the replication says about the claims.
 if "evidence" in config:
 
     include: "workflow/rules/evidence.smk"
@@ -54,6 +55,7 @@ if "dem" in config:
     include: "workflow/rules/dem_plot.smk"
 
     OTHER += ["dem_rise", "dem_fields", "dem_cost"]
+    EXTRA += [f"figures/dem_{table}.md" for table in ("summary", "convergence", "cost", "scan")]
 
 # The paper's own scene in the DEM, enabled by its block `dem_scene:`. `snakemake dem_scene`
 # runs LAMMPS and publishes into data/dem/scene/; `all` only draws the committed data there.
@@ -62,7 +64,7 @@ if "dem_scene" in config:
     include: "workflow/rules/dem_scene.smk"
 
     OTHER += ["dem_scene"]
-    EXTRA += ["figures/dem_scene_summary.md"]
+    EXTRA += ["figures/dem_scene_points.md", "figures/dem_scene_cost.md"]
 
 # The model against the DEM: needs the DEM's committed data and the claims table.
 if "dem_validation" in config:

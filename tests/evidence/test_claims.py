@@ -1,4 +1,4 @@
-"""The claims computations (workflow/scripts/tabulate_claims.py): each verdict follows from
+"""The claims computations (workflow/scripts/common/claims_paper.py): each verdict follows from
 the numbers by its stated criterion. Tables are built here from the library at small grids;
 the synthetic "measured" points are test inputs, never data."""
 import itertools
@@ -8,7 +8,8 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
-import tabulate_claims as ec
+from common import claims_paper as ec
+from common import markdown
 from brazilnut import EXPANSION_FORMS, SCENE_KEYS, Scene, height, settling_velocity, temperature_ratio
 from brazilnut.threshold import apparent_threshold
 
@@ -68,7 +69,7 @@ def test_tau_near_unity_at_e_099_reports_where_it_stops_holding(fig2):
     c = ec.claim_tau_near_unity(fig2, tol=0.05)
     part = fig2[np.isclose(fig2["e"], 0.99)]
     first = part.loc[(part["tau"] - 1).abs() > 0.05, "phi"].min()
-    assert c["verdict"] == f"{ec.CONTRADICTED} for φ ≥ {ec.fmt(first)} (holds below)"
+    assert c["verdict"] == f"{ec.CONTRADICTED} for φ ≥ {markdown.fmt(first)} (holds below)"
     assert ec.claim_tau_near_unity(fig2, tol=10.0)["verdict"] == ec.SUPPORTED
     assert ec.claim_tau_near_unity(fig2[fig2["e"] < 0.9], tol=0.05)["verdict"] == ec.UNTESTABLE
 
@@ -103,7 +104,7 @@ def test_rise_velocity_grows_on_the_plotted_range(fig5, fig4):
 def test_phi_2_height_after_one_minute_is_the_library_value(fig4):
     c = ec.claim_phi_2_one_minute(fig4, 1.0)
     z = float(height(Scene(**FIG3, phi=2.0), 60.0, "linearised", "printed"))
-    assert f"z(60 s) = {ec.fmt(z)} cm" in c["printed"][0]
+    assert f"z(60 s) = {markdown.fmt(z)} cm" in c["printed"][0]
     assert c["verdict"].startswith(ec.SUPPORTED)
     assert ec.claim_phi_2_one_minute(fig4, 0.01)["verdict"] == ec.CONTRADICTED  # 0.64 and 0.034 diameters
     assert ec.claim_phi_2_one_minute(fig4, 0.1)["verdict"].startswith("printed: contradicted; corrected: supported")
@@ -163,7 +164,7 @@ def test_threshold_claim_on_the_library_numbers():
     res = apparent_threshold(Scene(**FIG5, phi=1.0), 3600.0, 1.5, "linearised", "corrected")
     obs = obs_rows({"printed": (1.0, True, True), "corrected": (float(res.phi), False, True)})
     c = ec.claim_threshold_observational(obs, 3.3, 3600.0, 0.2)
-    assert f"φ_app = {ec.fmt(res.phi)}" in c["corrected"][0]
+    assert f"φ_app = {markdown.fmt(res.phi)}" in c["corrected"][0]
 
 
 def test_negative_effective_density_is_flagged_for_printed_C(fig5, fig4):
@@ -181,11 +182,10 @@ def test_grain_sized_intruder_rising_is_flagged(fig2, fig5):
 def test_the_document_has_every_row_and_no_unformatted_number(fig2, fig4, fig5):
     quotes = {c: {"quote": "q", "section": "s"} for c in ["tau_above_one", "dilute_limit_of_c"]}
     claims = [ec.claim_tau_above_one(fig2), ec.claim_dilute_limit(1e-8, 1e-6)]
-    text = ec.render(claims, ec.flag_grain_sized_intruder(fig2, fig5), quotes,
-                     {"quotes": "x", "points": "y", "sensitivity": [], "inputs": []})
+    text = "\n".join(ec.render(claims, ec.flag_grain_sized_intruder(fig2, fig5), quotes, []))
     assert "| 1 |" in text and "| 2 |" in text and "**supported**" in text
     assert "nan" not in text
 
 
 def test_fmt_uses_four_significant_digits():
-    assert ec.fmt(3.14159) == "3.142" and ec.fmt(1.234e-5) == "1.234e-05" and ec.fmt(float("nan")) == "nan"
+    assert markdown.fmt(3.14159) == "3.142" and markdown.fmt(1.234e-5) == "1.234e-05" and markdown.fmt(float("nan")) == "nan"

@@ -227,17 +227,33 @@ rule plot_dem_scene:
         "../scripts/plot_dem_scene.py"
 
 
-rule tabulate_dem_scene:
-    """figures/dem_scene_summary.md: the tables docs/dem-scene.md shows, from the CSVs."""
+rule tabulate_dem_scene_points:
+    """figures/dem_scene_points.md: each point's DEM and model numbers (docs/dem-scene.md)."""
     input:
         data="figures/dem_scene.csv",
-        runs=f"{SCENE_DATA}/runs.csv",
         tables=TABLES,
+        markdown=MARKDOWN,
     output:
-        "figures/dem_scene_summary.md",
+        "figures/dem_scene_points.md",
     log:
-        "logs/tabulate/dem_scene.log",
+        "logs/tabulate/dem_scene_points.log",
     conda:
         ENV
     script:
-        "../scripts/tabulate_dem_scene.py"
+        "../scripts/tabulate_dem_scene_points.py"
+
+
+rule tabulate_dem_scene_cost:
+    """figures/dem_scene_cost.md: every run's engine time, cost per grain-step and relaxation."""
+    input:
+        runs=f"{SCENE_DATA}/runs.csv",
+        tables=TABLES,
+        markdown=MARKDOWN,
+    output:
+        "figures/dem_scene_cost.md",
+    log:
+        "logs/tabulate/dem_scene_cost.log",
+    conda:
+        ENV
+    script:
+        "../scripts/tabulate_dem_scene_cost.py"

@@ -1,5 +1,5 @@
-# Evidence stage: what the replication can say about the paper's claims (README, *Which
-# claims survive*). Included by the Snakefile when the config has its block `evidence:`.
+# Evidence stage: what the replication can say about the paper's claims (docs/evidence.md).
+# Included by the Snakefile when the config has its block `evidence:`.
 #
 #   config evidence.<figure> -> rule evaluate_<figure> -> results/<figure>.csv
 #                            -> rule plot_<figure> -> figures/<figure>.png|pdf|csv
@@ -22,6 +22,12 @@ EVIDENCE_FILES = {
     "cooke_facts": "data/cooke1996_facts.yaml",
     "claims_quotes": "data/paper_claims.yaml",  # the paper's words of each claims-table row
 }
+# The claims table's sections (workflow/scripts/tabulate_claims.py assembles them).
+CLAIMS_SECTIONS = [
+    "workflow/scripts/common/claims_paper.py",
+    "workflow/scripts/common/claims_dem.py",
+    "workflow/scripts/common/claims_dem_scene.py",
+]
 EVIDENCE_SCHEMAS = [
     "data/schemas/facts.schema.json",
     "data/schemas/duran1994_points.schema.json",
@@ -152,6 +158,8 @@ rule tabulate_claims:
         EVIDENCE_SCHEMAS,
         tables=TABLES,
         loader=EXPERIMENTAL_DATA,
+        markdown=MARKDOWN,
+        sections=CLAIMS_SECTIONS,
         fig2_tau="figures/fig2_tau.csv",
         fig4_height="figures/fig4_height.csv",
         fig5_settling="figures/fig5_settling.csv",
@@ -163,7 +171,6 @@ rule tabulate_claims:
         # the section "Against the DEM", when the config has the block dem_validation:
         **({"dem_validation": "figures/dem_validation.csv"} if "dem_validation" in config else {}),
         # the section "The paper's scene in the DEM", when the config has the block dem_scene:
-        dem_scene_module="workflow/scripts/common/claims_dem_scene.py",
         **({"dem_scene": "figures/dem_scene.csv"} if "dem_scene" in config else {}),
     output:
         report("figures/claims.md", caption="../report/claims.rst", category="Evidence"),

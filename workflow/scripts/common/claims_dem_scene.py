@@ -12,21 +12,17 @@ import math
 import numpy as np
 import pandas as pd
 
+from .markdown import cell, fmt, quoted, table_header, table_row
+
 FIELD = "exact"  # the model's field of the verdicts (the linearised one is listed beside it)
 
 
 def _f(x, digits=3):
-    if x is None or not np.isfinite(x):
-        return "—"
-    return f"{x:.{digits}g}"
+    return fmt(x, digits)
 
 
 def _pm(x, se, digits=3):
-    return f"{_f(x, digits)} ± {_f(se, 2)}"
-
-
-def _cell(parts):
-    return "<br>".join(p.replace("|", "\\|") for p in parts if p)
+    return f"{fmt(x, digits)} ± {fmt(se, 2)}"
 
 
 def _points(table: pd.DataFrame, field=FIELD, expansion="corrected", **keys) -> pd.DataFrame:
@@ -229,8 +225,10 @@ def checks(table: pd.DataFrame, k: float) -> list[str]:
     return lines
 
 
-def section(table: pd.DataFrame, quotes: dict, k: float) -> list[str]:
-    """The markdown lines of the section (table: figures/dem_scene.csv; quotes by id)."""
+def section(tables: dict, block: dict, quotes: dict) -> list[str]:
+    """The section's Markdown lines (tables["dem_scene"]: figures/dem_scene.csv; block["dem_scene_se"]:
+    the criteria's standard errors; quotes by id)."""
+    table, k = tables["dem_scene"], float(block["dem_scene_se"])
     n_points = table.drop_duplicates(subset=["D", "phi", "e", "nu_set", "variant"])
     out = ["", "## The paper's scene in the DEM", "",
            "The paper's own Fig. 1 built in LAMMPS (data/dem/scene/; docs/dem-scene.md): a periodic box with no "
@@ -238,12 +236,10 @@ def section(table: pd.DataFrame, quotes: dict, k: float) -> list[str]:
            "case 1 with the intruder, case 2 without. "
            f"{len(n_points)} points (figures/dem_scene). DEM: the seeds' mean ± its standard error (SE); model: at "
            "each point's measured ν(r0) and T(r0), N = the box's grains, exact field unless named.", "",
-           "| # | Claim (the paper's words) | Criterion | DEM | Model | Verdict |", "|---|---|---|---|---|---|"]
+           *table_header("#", "Claim (the paper's words)", "Criterion", "DEM", "Model", "Verdict")]
     for i, c in enumerate(rows(table, k), 1):
-        q = quotes[c["id"]]
-        words = f"“{q['quote']}” ({q['section']})"
-        out.append(f"| {i} | {_cell([words])} | {_cell([c['criterion']])} | {_cell(c['dem'])} | {_cell(c['model'])} | "
-                   f"**{c['verdict']}** |")
+        out.append(table_row(i, cell([quoted(quotes[c["id"]])]), cell([c["criterion"]]), cell(c["dem"]),
+                             cell(c["model"]), f"**{c['verdict']}**"))
     out += ["", "Checked before believed (the nulls, the convergence study at φ = 4, the scene's limits):", ""]
     out += [f"- {line}" for line in checks(table, k)]
     return out
