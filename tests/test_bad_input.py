@@ -7,6 +7,7 @@ import pytest
 
 import brazilnut as bn
 from brazilnut import SCENE_KEYS
+from brazilnut.threshold import apparent_threshold, detection_time
 
 VALID = dict(D=2, e=0.83, nu=0.34, phi=4.0, N=5000.0, r0_ratio=2.0, r_F=0.1, rho=2.7, T0=30e6, g=100.0)
 
@@ -124,3 +125,17 @@ def test_expansion_must_be_printed_or_corrected(call):
         call(bn.Scene(**VALID))
     msg = str(info.value)
     assert "bogus" in msg and "printed" in msg and "corrected" in msg, msg
+
+
+@pytest.mark.parametrize("call", [
+    lambda s: bn.settling_velocity(s, weight="heavy"),
+    lambda s: bn.rise_velocity(s, 1.0, weight="heavy"),
+    lambda s: bn.height(s, 1.0, weight="heavy"),
+    lambda s: apparent_threshold(s, 60.0, 1.0, weight="heavy"),
+    lambda s: detection_time(s, 1.0, weight="heavy"),
+], ids=["settling", "rise", "height", "apparent_threshold", "detection_time"])
+def test_weight_must_be_omitted_or_included(call):
+    with pytest.raises(ValueError) as info:
+        call(bn.Scene(**VALID))
+    msg = str(info.value)
+    assert "weight" in msg and "heavy" in msg and "omitted" in msg and "included" in msg, msg

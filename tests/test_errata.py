@@ -188,6 +188,31 @@ def test_erratum_us_drops_g(D):
 
 
 @pytest.mark.parametrize("D", [2, 3])
+def test_erratum_eqmov_has_no_weight_and_no_archimedes_term(D):
+    # (Eqmov) has the thermal buoyancy and the drag only. Its null case shows what is missing:
+    # at e = 1 (no dissipation, Delta T = 0) it leaves an intruder of density rho, in a fluid of
+    # density nu rho < rho, at rest forever; Archimedes and Stokes say it sinks, at
+    # (1 - nu) rho V_I g / (6 pi mu r_I). The weight -rho V_I g and the Archimedes force
+    # +nu rho V_I g together are -(1 - nu) rho V_I g.
+    R = mpref.Ref(D=D, e=1.0, nu=0.34, phi=4.0)
+    V_I = R.Omega / D * R.r_I**D
+    assert R.dT("linearised") == 0
+    printed_source = V_I * R.alpha("corrected") * R.rho * R.dT("linearised") * R.g  # (Eqmov)'s only force at rest
+    assert printed_source == 0
+    stokes = -(1 - R.nu) * R.rho * V_I * R.g / (6 * mp.pi * R.mu * R.r_I)
+    s = bn.Scene(D=D, e=1.0, nu=0.34, phi=4.0)
+    assert bn.settling_velocity(s, weight="omitted") == 0.0  # as printed
+    assert_allclose(bn.settling_velocity(s, weight="included"), float(stokes), rtol=1e-12)
+    # and it decides the sign: with the corrected C, alpha Delta T < 1 - nu at every phi of the
+    # Fig. 5 scene, so with the weight the intruder sinks where the printed model says it rises
+    for phi in (1.5, 4.0, 8.0, 16.0):
+        kw = dict(D=D, e=0.85, nu=0.25, phi=phi, r_F=0.75, T0=126e6)
+        R5 = mpref.Ref(**kw)
+        assert R5.u_s("linearised", "corrected") > 0 > R5.u_s("linearised", "corrected", "included")
+        assert bn.settling_velocity(bn.Scene(**kw), "linearised", "corrected", "included") < 0
+
+
+@pytest.mark.parametrize("D", [2, 3])
 def test_erratum_z_is_the_2d_case_of_tau_r_equal_t0_phi_to_the_D_minus_1(D):
     # integrate (u) in time: z(t) = u_s (t - tau_r (1 - e^{-t/tau_r})) with tau_r = t0 phi^{D-1};
     # the printed (z) has t0 phi inside the bracket, which is right only for D = 2

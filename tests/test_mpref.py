@@ -108,3 +108,31 @@ def test_reference_homogeneous_field_is_the_intruder_problem_with_xi_F_inside():
     for field in mpref.FIELDS:
         for r in [0.0, 0.2, 0.5, 0.9]:
             assert mp.almosteq(R.T2(r, field), R2.T1(r, field), rel_eps=mp.mpf(10) ** -40)
+
+
+@pytest.mark.parametrize("kw", SCENES + [dict(D=2, e=1.0, nu=0.34, phi=4.0)])
+@pytest.mark.parametrize("form", mpref.FORMS)
+def test_reference_motion_with_the_weight_solves_eqmov_with_weight_and_archimedes_force(kw, form):
+    # (Eqmov) with the intruder's weight and the fluid's Archimedes force written out as forces:
+    # V_I rho du/dt = V_I alpha rho DeltaT g - V_I rho g + V_I (nu rho) g - 6 pi mu r_I u
+    R = mpref.Ref(**kw)
+    field = "linearised"
+    V_I = R.Omega / R.D * R.r_I**R.D
+
+    def force(u):
+        return (V_I * R.alpha(form) * R.rho * R.dT(field) * R.g - V_I * R.rho * R.g + V_I * R.nu * R.rho * R.g
+                - 6 * mp.pi * R.mu * R.r_I * u)
+
+    u_s = R.u_s(field, form, "included")
+    assert abs(force(u_s)) < mp.mpf(10) ** -40 * V_I * R.rho * R.g  # the terminal velocity
+    eps = mp.mpf(10) ** -30
+    for x in ["0.2", "1", "5"]:
+        t = mp.mpf(x) * R.tau_r
+        # u(t) solves the equation from rest, and z(t) is its integral
+        assert mp.almosteq(mp.diff(lambda s: R.u(s, field, form, "included"), t) * V_I * R.rho,
+                           force(R.u(t, field, form, "included")), rel_eps=eps, abs_eps=eps * V_I * R.rho * R.g)
+        assert mp.almosteq(R.z(t, field, form, "included"), mp.quad(lambda s: R.u(s, field, form, "included"), [0, t]),
+                           rel_eps=eps)
+    assert R.u(0, field, form, "included") == 0
+    # weight omitted is (Eqmov) as printed: the same equation without the two new forces
+    assert mp.almosteq(R.u_s(field, form) - u_s, (1 - R.nu) * R.g * R.tau_r, rel_eps=mp.mpf(10) ** -40)

@@ -170,3 +170,46 @@ def test_temperature_difference_near_sign_change_at_equal_decay_rates(D, phi, e,
         # the sign of DeltaT is the sign of lambda_F - lambda_I (more grains -> weaker intruder dissipation)
         assert mp.sign(R.dT(field)) == np.sign(shift)
         assert np.sign(bn.temperature_difference(s, field=field)) == np.sign(shift)
+
+
+def _weight_scale(R, field, form):
+    """The absolute scale of u_s with the weight, (|alpha Delta T| + (1 - nu)) g tau_r: a difference
+    of two terms is good to RTOL of the larger, not of the difference, where they nearly cancel."""
+    return (abs(R.net(field, form)) + (1 - R.nu)) * R.g * R.tau_r
+
+
+@pytest.mark.parametrize("name", IDS)
+@pytest.mark.parametrize("field", mpref.FIELDS)
+@pytest.mark.parametrize("form", mpref.FORMS)
+def test_motion_with_the_weight_matches_50_digit_reference(name, field, form):
+    # u_s = (alpha Delta T - (1 - nu)) g tau_r, u(t), z(t) with the intruder's weight and the
+    # fluid's Archimedes force (README, errata table, (Eqmov)); RTOL relative to the larger term
+    s, R = _pair(name)
+    scale = _weight_scale(R, field, form)
+    mpref.assert_matches(bn.settling_velocity(s, field, form, "included"), R.u_s(field, form, "included"), RTOL,
+                         atol=float(RTOL * scale), what=f"u_s with weight {name} {field} {form}")
+    tr = float(R.tau_r)
+    for t in [0.03 * tr, tr, 4.0 * tr, 60.0 * tr]:
+        x = mpf(t) / R.tau_r
+        mpref.assert_matches(bn.rise_velocity(s, t, field, form, "included"), R.u(t, field, form, "included"), RTOL,
+                             atol=float(RTOL * scale * -mp.expm1(-x)), what=f"u({t}) with weight {name} {field} {form}")
+        mpref.assert_matches(bn.height(s, t, field, form, "included"), R.z(t, field, form, "included"), RTOL,
+                             atol=float(RTOL * scale * R.tau_r * (x + mp.expm1(-x))),
+                             what=f"z({t}) with weight {name} {field} {form}")
+
+
+@pytest.mark.parametrize("field", mpref.FIELDS)
+@pytest.mark.parametrize("shift", [-1e-6, 1e-6])
+def test_settling_velocity_with_the_weight_near_its_sign_change(field, shift):
+    # at phi_w (1 +- 1e-6), Fig. 5 scene, printed C, alpha Delta T - (1 - nu) cancels to ~1e-6 of
+    # its terms: the bound is RTOL of the larger term, absolute; the sign must be the reference's
+    from brazilnut.threshold import weight_threshold
+
+    kw = SCENES["fig5_2d"]
+    phi_w = weight_threshold(bn.Scene(**kw), field, "printed", 1.0, 16.0).phi
+    kw = dict(kw, phi=phi_w * (1 + shift))
+    s, R = bn.Scene(**kw), mpref.Ref(**kw)
+    ref = R.u_s(field, "printed", "included")
+    mpref.assert_matches(bn.settling_velocity(s, field, "printed", "included"), ref, 0.0,
+                         atol=float(RTOL * _weight_scale(R, field, "printed")), what=f"u_s near phi_w {field}")
+    assert mp.sign(ref) == np.sign(shift) == np.sign(bn.settling_velocity(s, field, "printed", "included"))

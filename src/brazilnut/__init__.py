@@ -10,7 +10,7 @@ True
 from .errors import ConvergenceError
 from .expansion import EXPANSION_FORMS, expansion_C
 from .methods import METHODS, temperature_difference, temperature_profiles, temperature_ratio
-from .motion import height, rise_velocity, settling_velocity
+from .motion import WEIGHTS, height, rise_velocity, settling_velocity
 from .scene import SCENE_KEYS, Scene
 from .temperature import FIELDS, shell_temperature_ratio
 
@@ -20,6 +20,7 @@ __all__ = [
     "FIELDS",
     "EXPANSION_FORMS",
     "METHODS",
+    "WEIGHTS",
     "temperature_ratio",
     "temperature_difference",
     "temperature_profiles",

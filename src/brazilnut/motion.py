@@ -11,8 +11,17 @@ which, upward positive, is du/dt = alpha Delta T g - u / tau_r with
 In D = 2 the printed t0 (a 3D Stokes drag with the 2D viscosity and a volumetric
 density) has units s cm^-2, not s; the printed formulas are evaluated with CGS
 numbers anyway and u reported in cm/s, z in cm, as the paper does (erratum).
-"""
 
+The intruder's weight (README, errata table, (Eqmov)). Gravity enters (Eqmov) only through
+the thermal buoyancy: there is neither the intruder's weight -V_I rho g nor the ordinary
+(Archimedes) buoyancy +V_I nu rho g of a granular fluid of mass density nu rho. Keyword
+``weight`` of every function below: "omitted" (the default, (Eqmov) as printed) or
+"included", which adds both, -(1 - nu) rho V_I g, so that
+    du/dt = (alpha Delta T - (1 - nu)) g - u / tau_r,  u_s = (alpha Delta T - (1 - nu)) g tau_r,
+and u(t), z(t) follow from u_s as above; a negative u_s is sinking (at e = 1, Stokes
+sedimentation u_s = -(1 - nu) g tau_r). This is the simplest reading: the paper's own f_b,
+plus the weight, minus the Archimedes force of a fluid of density nu rho.
+"""
 from __future__ import annotations
 
 import math
@@ -25,6 +34,10 @@ from .expansion import EXPANSION_FORMS, expansion_C
 from .fluid import mu0
 from .scene import Scene, omega_D
 from .temperature import FIELDS, temperature_difference
+
+#: Keyword ``weight``: the intruder's weight and the fluid's Archimedes force left out of
+#: (Eqmov), as printed, or included (module docstring).
+WEIGHTS = ("omitted", "included")
 
 
 def alpha(scene: Scene, expansion: str = "printed"):
@@ -57,15 +70,29 @@ def relaxation_time(scene: Scene):
     return time_scale(scene) * scene.phi ** (scene.D - 1)
 
 
-def settling_velocity(scene: Scene, field: str = "linearised", expansion: str = "printed"):
-    """Terminal rise velocity u_s = alpha Delta T g t0 phi^{D-1} [cm/s], Eq. (us) with g restored.
+def net_acceleration(scene: Scene, field: str = "linearised", expansion: str = "printed",
+                     weight: str = "omitted"):
+    """The intruder's net upward acceleration in units of g, the source term of (Eqmov) over g.
 
-    Proportional to g; zero for e = 1.
+    weight="omitted": alpha Delta T_g, (Eqmov) as printed (the thermal buoyancy alone);
+    weight="included": alpha Delta T_g - (1 - nu), with the intruder's weight and the
+    Archimedes force of a fluid of density nu rho (module docstring). Negative: it sinks.
     """
     check_choice("field", field, FIELDS)
     check_choice("expansion", expansion, EXPANSION_FORMS)
-    return scalar(alpha(scene, expansion) * temperature_difference(scene, field) * scene.g
-                   * relaxation_time(scene))
+    check_choice("weight", weight, WEIGHTS)
+    a_dT = density_contrast(scene, field, expansion)
+    return a_dT if weight == "omitted" else scalar(a_dT - (1.0 - scene.nu))
+
+
+def settling_velocity(scene: Scene, field: str = "linearised", expansion: str = "printed",
+                      weight: str = "omitted"):
+    """Terminal velocity u_s = a g t0 phi^{D-1} [cm/s], Eq. (us) with g restored, upward positive.
+
+    a = :func:`net_acceleration`: alpha Delta T (weight omitted, as printed; proportional to
+    g, zero for e = 1) or alpha Delta T - (1 - nu) (weight included; negative: sinking).
+    """
+    return scalar(net_acceleration(scene, field, expansion, weight) * scene.g * relaxation_time(scene))
 
 
 def check_time(t):
@@ -78,20 +105,25 @@ def check_time(t):
     return t
 
 
-def rise_velocity(scene: Scene, t, field: str = "linearised", expansion: str = "printed"):
-    """u(t) = u_s (1 - exp(-t / tau_r)) [cm/s], Eq. (u); t [s] broadcasts against the scene."""
+def rise_velocity(scene: Scene, t, field: str = "linearised", expansion: str = "printed",
+                  weight: str = "omitted"):
+    """u(t) = u_s (1 - exp(-t / tau_r)) [cm/s], Eq. (u); t [s] broadcasts against the scene.
+
+    weight: as in :func:`settling_velocity` (the intruder starts at rest either way).
+    """
     t = check_time(t)
-    u_s = settling_velocity(scene, field, expansion)
+    u_s = settling_velocity(scene, field, expansion, weight)
     return scalar(u_s * -np.expm1(-t / relaxation_time(scene)))
 
 
-def height(scene: Scene, t, field: str = "linearised", expansion: str = "printed"):
+def height(scene: Scene, t, field: str = "linearised", expansion: str = "printed", weight: str = "omitted"):
     """z(t) = u_s (t - tau_r (1 - exp(-t / tau_r))) [cm], Eq. (z) with t0 phi -> t0 phi^{D-1}.
 
     Evaluated as u_s tau_r (x - 1 + e^{-x}), x = t / tau_r, with a series for small x,
     so that t << tau_r (where z ~ u_s t^2 / (2 tau_r)) keeps full relative accuracy.
+    weight: as in :func:`settling_velocity`; with it z < 0 is sinking.
     """
     t = check_time(t)
-    u_s = settling_velocity(scene, field, expansion)
+    u_s = settling_velocity(scene, field, expansion, weight)
     tau_r = relaxation_time(scene)
     return scalar(u_s * tau_r * sp.x_plus_expm1_neg(t / tau_r))

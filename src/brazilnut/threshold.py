@@ -24,6 +24,12 @@ outcomes are not a number in (1, phi_max]:
   carries n/V where Eq. (gammaF) carries n^2).
 * not ``found``: no phi in [1, phi_max] reaches h; phi_app = nan.
 
+Every function takes the keyword ``weight`` of :func:`brazilnut.height` ("omitted", as
+printed, or "included": the intruder's weight and the Archimedes force of the fluid, README,
+errata table, (Eqmov)). With the weight the model has a threshold of its own, whatever one
+observes: :func:`weight_threshold`, phi_w, the smallest phi at which alpha Delta T(phi)
+reaches 1 - nu, below which the intruder sinks.
+
 Pure functions of a :class:`Scene` and arrays; no I/O.
 """
 
@@ -34,7 +40,8 @@ from dataclasses import dataclass, fields, replace
 import numpy as np
 from scipy.optimize import brentq
 
-from .motion import height, relaxation_time, settling_velocity
+from ._checks import check_choice
+from .motion import WEIGHTS, height, net_acceleration, relaxation_time, settling_velocity
 from .scene import Scene
 
 
@@ -71,7 +78,7 @@ def _positive(name, x):
 
 def apparent_threshold(scene: Scene, t_obs, detection, field: str = "linearised",
                        expansion: str = "printed", phi_max: float = 20.0,
-                       n_scan: int = 256) -> ApparentThreshold:
+                       n_scan: int = 256, weight: str = "omitted") -> ApparentThreshold:
     """Smallest phi >= 1 whose height z(t_obs; phi), Eq. (z), reaches ``detection`` (Sec. V).
 
     Parameters
@@ -82,7 +89,7 @@ def apparent_threshold(scene: Scene, t_obs, detection, field: str = "linearised"
         Observation time(s) [s], > 0.
     detection : array_like
         Detection height(s) [cm], > 0; broadcast against t_obs.
-    field, expansion : as in :func:`brazilnut.height`.
+    field, expansion, weight : as in :func:`brazilnut.height`.
     phi_max : float
         Upper end of the search interval [1, phi_max].
     n_scan : int
@@ -108,6 +115,7 @@ def apparent_threshold(scene: Scene, t_obs, detection, field: str = "linearised"
     ApparentThreshold with arrays of shape broadcast(t_obs, detection).
     """
     _single_scene(scene, "apparent_threshold")
+    check_choice("weight", weight, WEIGHTS)
     t_obs = _positive("t_obs", t_obs)
     detection = _positive("detection", detection)
     if not (np.isfinite(phi_max) and phi_max > 1):
@@ -121,7 +129,7 @@ def apparent_threshold(scene: Scene, t_obs, detection, field: str = "linearised"
     grid = np.geomspace(1.0, float(phi_max), int(n_scan))
     grid[0], grid[-1] = 1.0, float(phi_max)
     scan = replace(scene, phi=grid)
-    z = np.asarray(height(scan, t_flat[:, None], field, expansion))   # (points, n_scan)
+    z = np.asarray(height(scan, t_flat[:, None], field, expansion, weight))   # (points, n_scan)
     reached = z >= h_flat[:, None]
 
     phi = np.full(t_flat.shape, np.nan)
@@ -133,23 +141,25 @@ def apparent_threshold(scene: Scene, t_obs, detection, field: str = "linearised"
         t_i, h_i = float(t_flat[i]), float(h_flat[i])
 
         def excess(p):
-            return float(height(replace(scene, phi=p), t_i, field, expansion)) - h_i
+            return float(height(replace(scene, phi=p), t_i, field, expansion, weight)) - h_i
 
         lo, hi = grid[k - 1], grid[k]
         phi[i] = brentq(excess, lo, hi, xtol=1e-13 * lo, rtol=4 * np.finfo(float).eps)
     return ApparentThreshold(phi.reshape(shape), bounded.reshape(shape), found.reshape(shape))
 
 
-def detection_time(scene: Scene, detection, field: str = "linearised", expansion: str = "printed"):
+def detection_time(scene: Scene, detection, field: str = "linearised", expansion: str = "printed",
+                   weight: str = "omitted"):
     """Time [s] at which the intruder's height z(t), Eq. (z), first reaches ``detection`` [cm].
 
     z(t) = u_s tau_r F(t/tau_r), F(x) = x - 1 + e^{-x}, is strictly increasing in t for
     u_s > 0, and x^2/2 >= F(x) >= x - 1 bracket the root:
     sqrt(2 h tau_r / u_s) <= t <= h / u_s + tau_r; brentq solves it in that bracket.
-    inf where u_s = 0 (e = 1). Broadcasts over the scene's arrays and ``detection``.
+    inf where u_s <= 0 (e = 1, or a sinking intruder with ``weight="included"``). Broadcasts
+    over the scene's arrays and ``detection``.
     """
     h = _positive("detection", detection)
-    u_s = np.asarray(settling_velocity(scene, field, expansion), dtype=float)
+    u_s = np.asarray(settling_velocity(scene, field, expansion, weight), dtype=float)
     tau_r = np.asarray(relaxation_time(scene), dtype=float)
     shape = np.broadcast_shapes(u_s.shape, tau_r.shape, h.shape)
     u_s, tau_r, h = (np.broadcast_to(a, shape).ravel() for a in (u_s, tau_r, h))
@@ -161,7 +171,7 @@ def detection_time(scene: Scene, detection, field: str = "linearised", expansion
         hi = h[i] / u_s[i] + tau_r[i]
 
         def excess(t):
-            return float(height(one, t, field, expansion)) - h[i]
+            return float(height(one, t, field, expansion, weight)) - h[i]
 
         if excess(hi) <= 0.0:  # rounding at the upper bound: hi is the root to working precision
             out[i] = hi
@@ -169,3 +179,61 @@ def detection_time(scene: Scene, detection, field: str = "linearised", expansion
         out[i] = brentq(excess, lo, hi, xtol=1e-14 * lo, rtol=4 * np.finfo(float).eps) if excess(lo) < 0 else lo
     out = out.reshape(shape)
     return out[()] if out.ndim == 0 else out
+
+
+@dataclass(frozen=True)
+class WeightThreshold:
+    """Result of :func:`weight_threshold`, for one scene.
+
+    phi : phi_w (phi_min where ``bounded``, nan where not ``found``).
+    bounded : alpha Delta T >= 1 - nu already at phi_min: the intruder rises at every phi of
+        the range, and phi_w <= phi_min is only a bound.
+    found : some phi in [phi_min, phi_max] has alpha Delta T >= 1 - nu.
+    """
+
+    phi: float
+    bounded: bool
+    found: bool
+
+
+def weight_threshold(scene: Scene, field: str = "linearised", expansion: str = "printed",
+                     phi_min: float = 1.0, phi_max: float = 20.0, n_scan: int = 256) -> WeightThreshold:
+    """phi_w: the smallest phi in [phi_min, phi_max] with alpha Delta T(phi) = 1 - nu (Sec. V, (Eqmov)).
+
+    Where the model's intruder starts to rise once its weight and the fluid's Archimedes
+    force count: u_s of :func:`brazilnut.settling_velocity` with ``weight="included"`` is
+    (alpha Delta T - (1 - nu)) g tau_r, negative (sinking) below phi_w and positive above.
+    nan where alpha Delta T stays below 1 - nu on the whole range (the intruder sinks at
+    every phi asked), phi_min where it is above already there (``bounded``).
+
+    Method: alpha Delta T(phi) is smooth but not monotonic (it peaks, near phi = 5-13 at the
+    paper's scenes, and falls, so that a second root may follow). It is evaluated on
+    ``n_scan`` log-spaced phi in one vectorised call; the first scan point with
+    alpha Delta T >= 1 - nu and the one before it bracket the root, which
+    ``scipy.optimize.brentq`` solves with xtol = 1e-13 phi, rtol = 4 eps. The smallest root is
+    found provided alpha Delta T - (1 - nu) does not cross zero twice between neighbouring scan
+    points below it (they differ by the factor (phi_max/phi_min)^{1/(n_scan-1)}, 1.2 % at the
+    defaults). Every field of the scene but phi (ignored) must be a scalar.
+    """
+    _single_scene(scene, "weight_threshold")
+    if not (np.isfinite(phi_min) and phi_min > 0):
+        raise ValueError(f"phi_min = {phi_min!r} is outside the allowed range 0 < phi_min < inf")
+    if not (np.isfinite(phi_max) and phi_max > phi_min):
+        raise ValueError(f"phi_max = {phi_max!r} is outside the allowed range phi_min = {phi_min!r} < phi_max < inf")
+    if int(n_scan) < 2:
+        raise ValueError(f"n_scan = {n_scan!r} is outside the allowed range n_scan >= 2")
+    grid = np.geomspace(float(phi_min), float(phi_max), int(n_scan))
+    grid[0], grid[-1] = float(phi_min), float(phi_max)
+    net = np.asarray(net_acceleration(replace(scene, phi=grid), field, expansion, "included"))
+    rises = net >= 0
+    if not rises.any():
+        return WeightThreshold(float("nan"), False, False)
+    k = int(np.argmax(rises))
+    if k == 0:
+        return WeightThreshold(float(phi_min), True, True)
+
+    def net_at(p):
+        return float(net_acceleration(replace(scene, phi=p), field, expansion, "included"))
+
+    lo, hi = grid[k - 1], grid[k]
+    return WeightThreshold(float(brentq(net_at, lo, hi, xtol=1e-13 * lo, rtol=4 * np.finfo(float).eps)), False, True)

@@ -19,7 +19,10 @@ measured against an independent evaluation:
   the paper's Theta_AB algebra; T2 is the same problem with xi_F everywhere;
 * 3D radial functions: i0 = sinh x/x, k0 = e^{-x}/x, i1 = i0', k1 = -k0';
 * u_s = alpha DeltaT g t0 phi^{D-1}, tau_r = t0 phi^{D-1},
-  u = u_s (1 - e^{-t/tau_r}), z = u_s (t - tau_r (1 - e^{-t/tau_r})).
+  u = u_s (1 - e^{-t/tau_r}), z = u_s (t - tau_r (1 - e^{-t/tau_r}));
+  with the intruder's weight (weight="included"): (Eqmov) plus the weight -rho V_I g and the
+  Archimedes force +nu rho V_I g of the granular fluid, so alpha DeltaT -> alpha DeltaT - (1 - nu)
+  in u_s, and u, z as above.
 
 Inputs are Python/numpy floats; each is converted exactly to an ``mpf`` so the reference
 is the 50-digit value of the formulas at exactly the float64 inputs the library sees.
@@ -50,6 +53,7 @@ def _at_dps(f):
 
 FIELDS = ("linearised", "exact")
 FORMS = ("printed", "corrected")
+WEIGHTS = ("omitted", "included")
 
 # T = f**POWER[field], f the linear field variable (w or U); lambda^2 = LAMBDA2_FACTOR[field]
 # * xi / kappa0. At DPS digits: mpf(2) / 3 at mpmath's default precision would keep 15.
@@ -329,20 +333,28 @@ class Ref:
     def tau_r(self):
         return self.t0 * self.phi ** (self.D - 1)
 
-    def u_s(self, field, form):
-        return self.alpha(form) * self.dT(field) * self.g * self.tau_r
+    def net(self, field, form, weight="omitted"):
+        """The source term of (Eqmov) over g: the thermal buoyancy alpha DeltaT, and with the
+        weight (-1) and the Archimedes force (+nu) of a fluid of density nu rho if included."""
+        if weight not in WEIGHTS:
+            raise ValueError(weight)
+        a_dT = self.alpha(form) * self.dT(field)
+        return a_dT if weight == "omitted" else a_dT - 1 + self.nu
 
-    def u(self, t, field, form):
+    def u_s(self, field, form, weight="omitted"):
+        return self.net(field, form, weight) * self.g * self.tau_r
+
+    def u(self, t, field, form, weight="omitted"):
         s = mpf(t) / self.tau_r
-        return -self.u_s(field, form) * mp.expm1(-s)  # Eq. (u)
+        return -self.u_s(field, form, weight) * mp.expm1(-s)  # Eq. (u)
 
-    def z(self, t, field, form):
+    def z(self, t, field, form, weight="omitted"):
         t = mpf(t)
         with mp.workdps(mp.mp.dps + _boost(t / self.tau_r)):  # s - (1 - e^{-s}) ~ s^2/2 cancels
             tr = self.tau_r
             s = t / tr
             val = tr * (s + mp.expm1(-s))
-        return self.u_s(field, form) * val
+        return self.u_s(field, form, weight) * val
 
 
 # Every method and property of Ref at DPS digits (see the module docstring).
