@@ -42,7 +42,7 @@ if "evidence" in config:
 
     include: "workflow/rules/evidence.smk"
 
-    OTHER += ["observation_threshold", "sensitivity", "model_error"]
+    OTHER += ["observation_threshold", "sensitivity", "model_error", "weight"]
     EXTRA += ["figures/claims.md"]
 
 # The DEM stage, enabled by its block `dem:` in the config. `snakemake dem` runs LAMMPS and

@@ -154,6 +154,49 @@ evidence:
     expansion: [printed]   # u_s_rel_diff does not depend on C(nu)
     contours: [0.01, 0.1]  # 1 % and 10 %
 
+  weight:                  # the intruder's weight and the fluid's Archimedes force, left out of (Eqmov)
+    scenes:                #   (README, errata; docs/weight.md): u_s against phi at each scene, weight
+      fig5_2d:             #   omitted (as printed) and included, and phi_w of each curve (searched on its phi)
+        D: 2               # Fig. 5 caption (Duran et al.'s comparison), as fig5_settling
+        e: 0.85
+        nu: 0.25
+        phi: {start: 1.0, stop: 16.0, num: 151}
+        N: 5000.0
+        r0_ratio: 2.0
+        r_F: 0.75
+        rho: 2.7
+        T0: 126.0e+6
+        g: 100.0
+      fig3_2d:             # Fig. 3 caption (and Fig. 4's: the same parameters), D = 2
+        D: 2
+        e: 0.83
+        nu: 0.34
+        phi: {start: 1.0, stop: 16.0, num: 151}
+        N: 5000.0
+        r0_ratio: 2.0
+        r_F: 0.1
+        rho: 2.7
+        T0: 30.0e+6
+        g: 100.0
+      fig3_3d:             # Fig. 3 caption in D = 3 (printed C = corrected C there)
+        D: 3
+        e: 0.83
+        nu: 0.34
+        phi: {start: 1.0, stop: 16.0, num: 151}
+        N: 5000.0
+        r0_ratio: 2.0
+        r_F: 0.1
+        rho: 2.7
+        T0: 30.0e+6
+        g: 100.0
+    field: [linearised]
+    expansion: [printed, corrected]
+    weight: [omitted, included]
+    height:                # z(t) with the weight included, at one of the scenes above
+      scene: fig3_2d       # Fig. 4's scene
+      phi: [2.0, 4.0, 8.0]
+      t: {start: 0.0, stop: 120.0, num: 241}   # s; Fig. 4's times
+
   claims:                  # thresholds of the verdicts (each printed in the table with its criterion)
     near_unity: 0.05                 # "very close to unity": |tau - 1| <= 0.05
     elastic_limit_e: [0.9, 0.99, 0.999, 0.9999, 0.99999, 0.999999, 1.0]

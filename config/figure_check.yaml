@@ -9,3 +9,9 @@ speed_accuracy:
   # drawn from them move with every run; the errors, failures and scenes must not
   ignore_columns: [seconds, pareto]
   ignore_images: true
+
+weight:
+  # u_s, z and phi_w (closed forms and a brentq root with fixed tolerances) rebuild to the
+  # same bits from the same inputs: identical, like every figure not listed
+  atol: 0.0
+  rtol: 0.0

@@ -6,6 +6,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from brazilnut import SCENE_KEYS, Scene, height, settling_velocity, temperature_ratio
+from brazilnut.threshold import weight_threshold
 
 
 
@@ -24,7 +25,7 @@ def scene(rows):
     return Scene(D=int(rows["D"].iloc[0]), **{k: rows[k].to_numpy(float) for k in SCENE_KEYS[1:]})
 
 
-@pytest.mark.parametrize("name", ["observation_threshold", "sensitivity", "model_error"])
+@pytest.mark.parametrize("name", ["observation_threshold", "sensitivity", "model_error", "weight"])
 def test_csv_starts_with_the_full_scene_and_has_17_digit_floats(figures, name):
     path = figures / f"{name}.csv"
     table = read(path)
@@ -62,6 +63,46 @@ def test_model_error_rows_recompute_from_their_scene(figures):
         assert_allclose(temperature_ratio(s, "linearised"), rows["tau_linearised"], rtol=1e-12)
         assert_allclose(temperature_ratio(s, "exact"), rows["tau_exact"], rtol=1e-12)
         assert_allclose(rows["tau_linearised"] / rows["tau_exact"] - 1, rows["rel_diff"], rtol=1e-12, atol=1e-15)
+
+
+def test_weight_rows_recompute_from_their_scene(figures):
+    table = read(figures / "weight.csv")
+    assert set(table["weight"]) == {"omitted", "included"} and set(table["curve"]) == {"settling", "height"}
+    settling, heights = table[table["curve"] == "settling"], table[table["curve"] == "height"]
+    assert settling[["t", "z"]].isna().all().all()
+    for (name, field, form, weight), rows in settling.groupby(["scene_name", "field", "expansion", "weight"]):
+        # rtol 1e-14: the same library calls; only the last bits of the Bessel functions may move between CPUs
+        assert_allclose(settling_velocity(scene(rows), field, form, weight), rows["u_s"], rtol=1e-14)
+        phi_w = rows["phi_w"].unique()
+        assert len(phi_w) == 1 or np.isnan(phi_w).all(), "one phi_w per curve"
+        if weight == "omitted":
+            assert np.isnan(phi_w).all()
+            continue
+        first = rows.iloc[0]
+        one = Scene(D=int(first["D"]), **{k: float(first[k]) for k in SCENE_KEYS[1:]})
+        w = weight_threshold(one, field, form, rows["phi"].min(), rows["phi"].max())
+        if np.isnan(phi_w[0]):
+            assert not w.found or w.bounded
+        else:  # the root, to the contract's 1e-10, and u_s changes sign there
+            assert_allclose(phi_w[0], w.phi, rtol=1e-10)
+            u = rows.sort_values("phi")["u_s"].to_numpy()
+            assert u[0] < 0 < u[-1]
+    for (phi, field, form), rows in heights.groupby(["phi", "field", "expansion"]):
+        assert (rows["weight"] == "included").all()
+        assert_allclose(height(scene(rows), rows["t"].to_numpy(), field, form, "included"), rows["z"], rtol=1e-14)
+        curve = settling[(settling["scene_name"] == rows["scene_name"].iloc[0]) & (settling["field"] == field)
+                         & (settling["expansion"] == form) & (settling["weight"] == "included")]
+        assert np.array_equal(rows["phi_w"].unique(), curve["phi_w"].unique(), equal_nan=True)
+
+
+def test_weight_omitted_rows_are_fig5_settling(figures):
+    # the same scene and library call as Fig. 5: the same bits
+    weight, fig5 = read(figures / "weight.csv"), read(figures / "fig5_settling.csv")
+    keys = list(SCENE_KEYS) + ["field", "expansion"]
+    omitted = weight[(weight["weight"] == "omitted") & (weight["scene_name"] == "fig5_2d")]
+    both = omitted.merge(fig5, on=keys, suffixes=("", "_fig5"))
+    assert len(both) == len(fig5) == len(omitted)
+    assert (both["u_s"] == both["u_s_fig5"]).all()
 
 
 def test_claims_table_has_every_claim_with_a_verdict(figures, root):

@@ -46,6 +46,8 @@ BAD = [  # (--config override, text the message must contain)
     ("fig3_velocity={scene: {gravity: 9.8}}", ["unknown key 'gravity'", "D, e, nu, phi, N, r0_ratio, r_F, rho, T0, g"]),
     ("fig3_velocity={field: [linear]}", ["fig3_velocity.field[0]", "'linear'", "linearised, exact"]),
     ("nu=0.97", ["unknown key 'nu'", "--config 'fig3_velocity={scene: {nu: ...}}'"]),
+    ("evidence={weight: {height: {scene: fig9}}}", ["evidence.weight.height.scene", "'fig9'", "fig5_2d, fig3_2d, fig3_3d"]),
+    ("evidence={weight: {scenes: {fig5_2d: {e: 0}}}}", ["evidence.weight.scenes.fig5_2d.e", "0 < e <= 1"]),
 ]
 
 
@@ -87,7 +89,9 @@ def test_committed_config_states_all_ten_keys_of_every_scene():
     for stage in ("evidence", "methods"):
         scenes.update({f"{stage}.{name}": block["scene"] for name, block in CONFIG.get(stage, {}).items()
                        if isinstance(block, dict) and "scene" in block})
-    assert {"methods.speed_accuracy", "methods.stability_map"} <= set(scenes)
+    # the weight figure keeps several, by name
+    scenes.update({f"evidence.weight.{name}": scene for name, scene in CONFIG["evidence"]["weight"]["scenes"].items()})
+    assert {"methods.speed_accuracy", "methods.stability_map", "evidence.weight.fig5_2d"} <= set(scenes)
     assert set(PAPER) <= set(scenes)
     for figure, scene in scenes.items():
         assert list(scene) == list(SCENE_KEYS), figure

@@ -93,6 +93,8 @@ def _subschema(schema, node, key):
             return node["items"]
         if isinstance(key, str) and key in node.get("properties", {}):
             return node["properties"][key]
+        if isinstance(key, str) and isinstance(node.get("additionalProperties"), dict):  # {name: schema}
+            return node["additionalProperties"]
         reference = node.get("$ref", "")
         node = _referenced(schema, reference) if reference else None
     return None

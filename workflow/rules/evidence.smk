@@ -6,6 +6,7 @@
 #       observation_threshold  apparent threshold phi vs observation time (Sec. V's argument)
 #       sensitivity            u_s vs phi, r0_ratio and N varied one at a time
 #       model_error            linearised vs exact field over (phi, e), D = 2 and 3
+#       weight                 u_s vs phi with the intruder's weight omitted and included, phi_w, z(t)
 #   figures/*.csv + data/ + library -> rule tabulate_claims -> figures/claims.md (the claims table)
 #
 # Experimental data and their format: data/README.md (loaded and checked by
@@ -22,6 +23,10 @@ EVIDENCE_FILES = {
     "cooke_facts": "data/cooke1996_facts.yaml",
     "claims_quotes": "data/paper_claims.yaml",  # the paper's words of each claims-table row
 }
+if EVIDENCE["weight"]["height"]["scene"] not in EVIDENCE["weight"]["scenes"]:
+    print(f"Config error: evidence.weight.height.scene = {EVIDENCE['weight']['height']['scene']!r} is not one of "
+          f"evidence.weight.scenes ({', '.join(EVIDENCE['weight']['scenes'])}).", file=sys.stderr)
+    sys.exit(1)
 EVIDENCE_SCHEMAS = [
     "data/schemas/facts.schema.json",
     "data/schemas/duran1994_points.schema.json",
@@ -78,6 +83,23 @@ rule evaluate_model_error:
         ENV
     script:
         "../scripts/evaluate_model_error.py"
+
+
+rule evaluate_weight:
+    """u_s against phi with the intruder's weight omitted and included, phi_w, and z(t) with it."""
+    input:
+        LIBRARY,
+        tables=TABLES,
+    output:
+        "results/weight.csv",
+    params:
+        block=EVIDENCE["weight"],
+    log:
+        "logs/evaluate/weight.log",
+    conda:
+        ENV
+    script:
+        "../scripts/evaluate_weight.py"
 
 
 rule plot_observation_threshold:
@@ -143,6 +165,28 @@ rule plot_model_error:
         ENV
     script:
         "../scripts/plot_model_error.py"
+
+
+rule plot_weight:
+    input:
+        data="results/weight.csv",
+        style=STYLE,
+        tables=TABLES,
+        plotting=PLOTTING,
+    output:
+        png=report("figures/weight.png", caption="../report/weight.rst", category="Evidence"),
+        pdf="figures/weight.pdf",
+        csv=report("figures/weight.csv", caption="../report/evidence_data.rst", category="Plotted data"),
+    params:
+        scenes=EVIDENCE["weight"]["scenes"],
+        height=EVIDENCE["weight"]["height"],
+        phi_c=EVIDENCE["observation_threshold"]["phi_c"],
+    log:
+        "logs/plot/weight.log",
+    conda:
+        ENV
+    script:
+        "../scripts/plot_weight.py"
 
 
 rule tabulate_claims:

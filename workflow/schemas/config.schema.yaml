@@ -188,7 +188,7 @@ $defs:
     description: "the evidence figures and the claims table"
     type: object
     additionalProperties: false
-    required: [observation_threshold, sensitivity, model_error, claims]
+    required: [observation_threshold, sensitivity, model_error, weight, claims]
     properties:
       observation_threshold:
         type: object
@@ -267,6 +267,33 @@ $defs:
             type: array
             minItems: 1
             items: {type: number, $ref: "#/$defs/positive"}
+      weight:
+        type: object
+        additionalProperties: false
+        required: [scenes, field, expansion, weight, height]
+        properties:
+          scenes:
+            description: "the scenes of the u_s curves: {name: scene}, each with all ten Scene keys, one value each but phi"
+            type: object
+            minProperties: 1
+            additionalProperties: {$ref: "#/$defs/evidence_scene"}
+          field: {$ref: "#/$defs/evidence_fields"}
+          expansion: {$ref: "#/$defs/evidence_expansions"}
+          weight:
+            description: "a non-empty list of forms of (Eqmov): omitted (as printed), included"
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {enum: [omitted, included]}
+          height:
+            description: "z(t) with the weight: {scene: a name of scenes, phi: [values > 0], t: {start, stop, num}}"
+            type: object
+            additionalProperties: false
+            required: [scene, phi, t]
+            properties:
+              scene: {description: "the name of one of weight.scenes", type: string}
+              phi: {type: array, minItems: 1, items: {type: number, $ref: "#/$defs/positive"}}
+              t: {$ref: "#/$defs/figure/properties/t"}
       claims:
         description: "thresholds of the claims table's criteria (each printed next to its criterion)"
         type: object

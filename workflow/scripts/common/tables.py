@@ -12,7 +12,7 @@ import pandas as pd
 
 from brazilnut import SCENE_KEYS
 
-VARIANTS = ("field", "expansion")  # string columns: a library keyword each
+VARIANTS = ("field", "expansion", "weight")  # string columns: a library keyword each
 AXES = ("t", "r")  # the independent variable, where a figure has one
 FLOAT_FORMAT = "%.17g"  # round-trip precision: every row recomputes from its own scene
 
