@@ -82,6 +82,12 @@ facts:
       ($\rho = nm_I$) of the granular fluid between case 1 and 2, through the thermal expansion
       of volume produced by the difference of temperatures
 
+  - id: large_intruder_rises
+    kind: paper_claim
+    statement: "A large intruder rises to the top of a vibrated bed (the Brazil-nut effect the model explains)."
+    section: "Sec. V (Segregation forces)"
+    quote: "a large intruder migrates to the top of a vibrated bed"
+
   - id: rise_velocity_grows_with_phi
     kind: paper_claim
     statement: "The rise velocity grows with the intruder size."

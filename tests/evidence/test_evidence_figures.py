@@ -112,13 +112,14 @@ def test_claims_table_has_every_claim_with_a_verdict(figures, root):
         pytest.skip("claims.md not built")
     text = path.read_text()
     facts = yaml.safe_load((root / "data" / "paper_claims.yaml").read_text())["facts"]
+    text, _, weight = text.partition("\n## With the intruder's weight\n")
     main, _, dem = text.partition("\n## Against the DEM\n")
 
     def numbered(part):
         return [line for line in part.splitlines() if line.startswith("| ") and line.split("|")[1].strip().isdigit()]
 
-    rows = numbered(main) + numbered(dem)
-    assert len(numbered(main)) >= 8 and all("**" in row for row in rows)
+    rows = numbered(main) + numbered(dem) + numbered(weight)
+    assert len(numbered(main)) >= 8 and len(numbered(weight)) >= 3 and all("**" in row for row in rows)
     config = yaml.safe_load((root / "config" / "config.yaml").read_text())
     assert len(numbered(dem)) == (5 if "dem_validation" in config else 0)
     # every claim of data/paper_claims.yaml is the words of a row, and every row's words are a claim

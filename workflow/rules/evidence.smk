@@ -204,6 +204,8 @@ rule tabulate_claims:
         model_error="figures/model_error.csv",
         **EVIDENCE_FILES,
         dem_validation_module="workflow/scripts/common/dem_validation.py",
+        weight="figures/weight.csv",  # the section "With the intruder's weight"
+        weight_module="workflow/scripts/common/claims_weight.py",
         # the section "Against the DEM", when the config has the block dem_validation:
         **({"dem_validation": "figures/dem_validation.csv"} if "dem_validation" in config else {}),
     output:

@@ -21,6 +21,7 @@ from brazilnut import (EXPANSION_FORMS, FIELDS, SCENE_KEYS, Scene, expansion_C, 
                        settling_velocity, temperature_difference, temperature_ratio)
 from brazilnut.motion import density_contrast
 from brazilnut.temperature import decay_rates
+from common.claims_weight import section as weight_section
 from common.dem_validation import shape, shape_chi2, summary
 
 
@@ -851,6 +852,7 @@ def main(snakemake):
         validation = read_csv(inp.dem_validation)
         rows, magnitude = build_dem(validation, block["dem_validation"], float(tables["fig4_height"]["T0"].iloc[0]))
         dem_section = render_dem(rows, magnitude, quotes, validation)
+    dem_section += weight_section(read_csv(inp.weight), tables["observation_threshold"], block, quotes, fmt, cell)
     meta = {
         "quotes": ("every quote is checked verbatim against the paper's LaTeX source by "
                    "`tests/evidence/test_data_loader.py::test_shipped_facts_are_quoted_verbatim_from_the_paper` "
