@@ -16,7 +16,7 @@ an input of the rule, and one call below.
 import sys
 from pathlib import Path
 
-from common import claims_dem, claims_dem_scene, claims_paper
+from common import claims_dem, claims_dem_scene, claims_paper, claims_weight
 from common import experimental_data as ed
 from common.tables import read_csv
 
@@ -57,6 +57,7 @@ def main(snakemake):
                  f"{n_duran} rows in `{inp.duran}`, {n_cooke} rows in `{inp.cooke}`"
                  + ("" if n_duran or n_cooke else " (none available; data/README.md)"))
     lines += claims_paper.section(tables, block, quotes)
+    lines += claims_weight.section(tables, block, quotes)
     if "dem_validation" in tables:
         lines += claims_dem.section(tables, block, quotes)
     if "dem_scene" in tables:

@@ -13,8 +13,7 @@ Grains are spheres in both D (the library's convention, m_I = phi^3 m_F); in D =
 move in a plane and their packing fraction is that of their discs of radius r_F.
 
 r0 is the paper's r0 = 2 r_I, except for phi = 1, whose 2 r_I = 2 r_F is the contact
-distance and leaves no shell for a grain: there r0 = 4 r_I (README, "The paper's scene in
-the DEM").
+distance and leaves no shell for a grain: there r0 = 4 r_I (docs/dem-scene.md).
 """
 
 from __future__ import annotations
