@@ -1,7 +1,12 @@
-"""The figure check (`make check-figures`, workflow/scripts/common/figure_diff.py) on small
-synthetic figures: each kind of change gets its named status and its numbers, and bad input
-(a missing or corrupt file, a changed header) is a status, never a traceback."""
+"""The figure check (`make check-figures`, workflow/scripts/common/figure_diff.py and
+figure_tolerances.py) on small synthetic figures: each kind of change gets its named status and
+its numbers, each kind of tolerance (docs/figure-checks.md) passes what it should and fails
+what it should, and bad input (a missing or corrupt file, a changed header, a bad rule) is a
+status or a message, never a traceback. The proofs on the real figures are in
+test_figure_check_proofs.py."""
 
+import csv
+import math
 import shutil
 import subprocess
 
@@ -83,22 +88,25 @@ def test_a_changed_text_value_counts_its_rows(pair):
     assert (check.status, column.name, column.changed_rows, column.max_abs) == (fd.NUMBERS_CHANGED, "field", 1, None)
 
 
-def test_ignored_columns_are_not_compared(pair):
+def test_a_shown_column_is_reported_with_its_size_but_not_compared(pair):
     committed, new = pair
-    write_figure(new, table=TABLE.assign(u_s=TABLE["u_s"] * 2))
-    check = fd.compare_figure("fig", committed, new, fd.Tolerance(ignore_columns=("u_s",)))
-    assert (check.status, check.passed) == (fd.IDENTICAL, True)
-    assert "not compared: u_s" in check.files[".csv"].detail
+    write_figure(new, table=TABLE.assign(u_s=TABLE["u_s"] * 2, field=["a", "b", "c"]))
+    shown = fd.ColumnRule("shown", why="timings")
+    check = fd.compare_figure("fig", committed, new, fd.Tolerance(columns={"u_s": shown, "field": shown}))
+    assert (check.status, check.passed) == (fd.WITHIN_TOLERANCE, True)
+    columns = {c.name: c for c in check.files[".csv"].columns}
+    assert columns["u_s"].max_rel == 1.0 and columns["u_s"].changed_rows == 2 and columns["field"].changed_rows == 3
+    assert "shown, not compared" in check.files[".csv"].detail
 
 
-def test_a_changed_pixel_with_identical_numbers_is_pixels_only_with_a_difference_image(pair):
+def test_a_changed_pixel_with_identical_numbers_is_pixels_changed_with_a_difference_image(pair):
     committed, new = pair
     pixels = np.full((8, 10, 4), 255, np.uint8)
     pixels[3, 4] = (255, 200, 255, 255)
     write_figure(new, pixels=pixels)
     check = fd.compare_figure("fig", committed, new)
     png = check.files[".png"]
-    assert (check.status, check.passed) == (fd.PIXELS_ONLY, False)
+    assert (check.status, check.passed) == (fd.PIXELS_CHANGED, False)
     assert (png.changed_pixels, png.total_pixels, png.max_channel_diff) == (1, 80, 55)
     assert png.diff_image.shape == (8, 10, 4) and tuple(png.diff_image[3, 4]) == (230, 0, 0, 255)
     assert tuple(png.diff_image[0, 0])[:3] != (230, 0, 0)
@@ -111,20 +119,43 @@ def test_images_of_different_sizes_count_the_extra_pixels_as_changed(pair):
     assert (png.status, png.changed_pixels, png.detail) == (fd.CHANGED, 16, "size 10x8 -> 12x8")
 
 
-def test_ignored_images_are_shown_but_do_not_fail_a_figure_of_timings(pair):
+def test_the_rms_is_matplotlibs_root_mean_square_over_the_colour_channels(pair):
     committed, new = pair
-    pixels = np.zeros((8, 10, 4), np.uint8)
-    write_figure(new, pixels=pixels, pdf=b"%PDF-1.4 other timings\n")
-    check = fd.compare_figure("fig", committed, new, fd.Tolerance(ignore_images=True))
-    assert (check.status, check.passed) == (fd.IDENTICAL, True)
-    assert check.files[".png"].changed_pixels == 80 and check.notes
+    pixels = np.full((8, 10, 4), 255, np.uint8)
+    pixels[0, :4, :3] = 195  # four pixels 60 darker in R, G and B: RMS = 60 sqrt(4 / 80)
+    write_figure(new, pixels=pixels)
+    png = fd.compare_png(committed / "fig.png", new / "fig.png")
+    assert png.rms == pytest.approx(60 * math.sqrt(4 / 80), rel=1e-12)
+    assert fd.compare_figure("fig", committed, new, fd.Tolerance(png_rms=14.0)).status == fd.WITHIN_TOLERANCE
+    assert fd.compare_figure("fig", committed, new, fd.Tolerance(png_rms=13.0)).status == fd.PIXELS_CHANGED
+    assert not list(new.glob("*failed-diff*"))  # matplotlib's own difference image stays out of the build
 
 
-def test_a_changed_pdf_alone_is_reported_apart_from_the_png(pair):
+def test_a_png_of_another_size_is_beyond_any_rms_tolerance(pair):
+    committed, new = pair
+    write_figure(new, pixels=np.full((8, 12, 4), 255, np.uint8))
+    check = fd.compare_figure("fig", committed, new, fd.Tolerance(png_rms=255.0))
+    assert (check.status, check.passed) == (fd.PIXELS_CHANGED, False)
+
+
+def test_a_png_that_draws_a_column_changed_within_tolerance_is_shown_not_compared(pair):
+    committed, new = pair
+    write_figure(new, table=TABLE.assign(u_s=TABLE["u_s"] * 1.5), pixels=np.zeros((8, 10, 4), np.uint8),
+                 pdf=b"%PDF-1.4 other timings\n")
+    timings = fd.Tolerance(columns={"u_s": fd.ColumnRule("shown", why="timings")}, png_shown_when_changed=("u_s",))
+    check = fd.compare_figure("fig", committed, new, timings)
+    assert (check.status, check.passed) == (fd.WITHIN_TOLERANCE, True)
+    assert check.files[".png"].changed_pixels == 80 and "shown, not compared" in "; ".join(check.notes)
+    write_figure(new, pixels=np.zeros((8, 10, 4), np.uint8))  # u_s as committed: the PNG is compared again
+    assert fd.compare_figure("fig", committed, new, timings).status == fd.PIXELS_CHANGED
+
+
+def test_a_changed_pdf_alone_is_shown_and_passes(pair):
     committed, new = pair
     (new / "fig.pdf").write_bytes(b"%PDF-1.4 other lines\n")
     check = fd.compare_figure("fig", committed, new)
     assert (check.status, check.files[".pdf"].status, check.files[".png"].status) == (fd.PDF_ONLY, fd.CHANGED, fd.IDENTICAL)
+    assert check.passed and check.worst() == "pdf differs (shown, not compared)"
 
 
 def test_a_changed_column_set_is_columns_changed_naming_them(pair):
@@ -213,12 +244,105 @@ def test_failing_figures_come_first_and_the_html_report_has_one_row_each(pair):
 
 
 def test_tolerances_from_the_config_name_a_bad_key_or_value():
-    assert fd.tolerances_from({"speed_accuracy": {"ignore_columns": ["seconds"], "ignore_images": True}}) == {
-        "speed_accuracy": fd.Tolerance(ignore_columns=("seconds",), ignore_images=True)}
-    with pytest.raises(ValueError, match="unknown key 'rtl'"):
-        fd.tolerances_from({"fig": {"rtl": 1e-9}})
-    with pytest.raises(ValueError, match="rtol = -1"):
-        fd.tolerances_from({"fig": {"rtol": -1}})
+    why = "a reason"
+    config = {"defaults": {"numbers": {"rtol": 1e-12, "why": why}, "png": {"rms": 0.5, "why": why}},
+              "fig": {"columns": {"d": {"scale": 2.0, "why": why}}}}
+    tolerances = fd.tolerances_from(config)
+    assert tolerances.of("fig").rule("d") == fd.ColumnRule("number", 1e-12, 2e-12, why=why)
+    assert tolerances.of("unnamed") == fd.Tolerance(rtol=1e-12, png_rms=0.5)  # a figure not named: the defaults
+    bad = [({"fig": {"columns": {"d": {"rtl": 1e-9, "why": why}}}}, "unknown key 'rtl'"),
+           ({"fig": {"numbers": {"rtol": -1, "why": why}}}, "rtol = -1"),
+           ({"fig": {"columns": {"d": {"rtol": 1e-9}}}}, "needs its reason"),
+           ({"fig": {"columns": {"d": {"kind": "fuzzy", "why": why}}}}, "kind = 'fuzzy'"),
+           ({"fig": {"columns": {"s": {"kind": "status", "error": "e", "why": why}}}}, "no rule of kind error"),
+           ({"fig": {"columns": {"e": {"kind": "error", "factor": 0.5, "why": why}}}}, "factor = 0.5"),
+           ({"fig": {"png": {"rms": 1.0}}}, "needs its reason"),
+           ({"defaults": {"numbers": {"rtol": 1e-12, "why": why}}}, "needs png")]
+    for mapping, message in bad:
+        with pytest.raises(ValueError, match=message):
+            fd.tolerances_from(mapping)
+
+
+def test_the_committed_tolerances_name_only_figures_and_columns_that_exist():
+    tolerances = fd.load(check_figures.ROOT / "config" / "figure_check.yaml")
+    figures = check_figures.ROOT / "figures"
+    assert tolerances.default.rtol == 1e-12 and tolerances.default.png_rms > 0
+    for name, tolerance in tolerances.figures.items():
+        header = list(pd.read_csv(figures / f"{name}.csv", nrows=0).columns)
+        assert set(tolerance.columns) <= set(header), name
+        assert set(tolerance.png_shown_when_changed) <= set(tolerance.columns), name
+
+
+# ---- each kind of column rule (figure_tolerances.py) on a table of method errors ----------
+
+WHY = "test"
+ERRORS = pd.DataFrame({"method": ["solver", "solver", "closed-form", "solver"],
+                       "status": ["ok", "inaccurate", "ok", "failed"],
+                       "rel_error": [5e-9, 2e-8, 1e-15, np.nan],
+                       "value": [1.0 + 5e-9, 2.0 * (1 + 2e-8), 3.0, np.nan]})
+MAP = fd.Tolerance(rtol=1e-12, columns={
+    "rel_error": fd.ColumnRule("error", factor=10.0, floor=fd.Floor(0.0, "method", (("solver", 1e-8),
+                                                                                     ("closed-form", 1e-12))), why=WHY),
+    "value": fd.ColumnRule("approximate", error="rel_error", why=WHY),
+    "status": fd.ColumnRule("status", error="rel_error", why=WHY)})
+
+
+def judged(changes, tolerance=MAP):
+    """Each changed column of ERRORS with `changes` applied ({column: {row: value}})."""
+    new = ERRORS.copy()
+    for column, rows in changes.items():
+        for row, value in rows.items():
+            new.loc[row, column] = value
+    return {name: fd.judge_column(name, ERRORS, new, tolerance) for name in ERRORS.columns
+            if fd.judge_column(name, ERRORS, new, tolerance)}
+
+
+def test_errors_within_the_factor_or_below_the_floor_agree_and_beyond_it_do_not():
+    assert judged({"rel_error": {0: 1.2e-8, 1: 1.9e-7}})["rel_error"].within  # 2.4 and 9.5 times
+    assert judged({"rel_error": {0: 1e-12}})["rel_error"].within  # both below the solver's floor 1e-8
+    beyond = judged({"rel_error": {1: 2.1e-7, 2: 1e-11}})["rel_error"]  # 10.5 times; 10 times the floor 1e-12
+    assert (beyond.beyond_rows, beyond.max_factor) == (1, pytest.approx(10.5))
+    assert judged({"rel_error": {3: 1e-3}})["rel_error"].beyond_rows == 1  # a failure now has an error
+
+
+def test_a_status_rounding_carried_across_its_threshold_is_within_and_a_real_change_is_not():
+    flip = judged({"status": {0: "inaccurate", 1: "ok"}, "rel_error": {0: 2.0e-8, 1: 8.1e-9}})
+    assert flip["status"].within and flip["status"].changed_rows == 2 and flip["rel_error"].within
+    worse = judged({"status": {0: "inaccurate"}, "rel_error": {0: 1e-6}})  # 100 times the floor
+    assert worse["status"].beyond_rows == 1 and worse["rel_error"].beyond_rows == 1
+    recovered = judged({"status": {3: "ok"}, "rel_error": {3: 1e-9}})  # no error to weigh the failure by
+    assert recovered["status"].beyond_rows == 1
+
+
+def test_a_methods_value_is_good_to_its_own_error_and_a_closed_forms_to_its_floor():
+    assert judged({"value": {0: 1.0 + 5e-8}})["value"].within  # 10 times the floor 1e-8 of its error 5e-9
+    assert judged({"value": {0: 1.0 + 2e-7}})["value"].beyond_rows == 1
+    assert judged({"value": {2: 3.0 * (1 + 5e-12)}})["value"].within  # 10 times the closed form's floor 1e-12
+    assert judged({"value": {2: 3.0 * (1 + 5e-11)}})["value"].beyond_rows == 1
+    assert judged({"value": {3: 1.0}})["value"].beyond_rows == 1  # a failure (NaN) now has a value
+
+
+def test_a_floor_on_the_scale_passes_rounding_near_zero_that_a_relative_tolerance_fails():
+    old = pd.DataFrame({"d": [3e-7, -1e-4, 0.5]})
+    new = old + 2.2e-16  # rounding of a ratio near 1, minus 1
+    strict = fd.judge_column("d", old, new, fd.Tolerance(rtol=1e-12))
+    floored = fd.judge_column("d", old, new, fd.Tolerance(columns={"d": fd.ColumnRule("number", 1e-12, 1e-12)}))
+    assert strict.beyond_rows == 2 and floored.within and floored.of_tolerance == pytest.approx(2.2e-4, rel=0.1)
+    assert fd.judge_column("d", old, old + 1e-11, fd.Tolerance(columns={"d": fd.ColumnRule("number", 1e-12, 1e-12)})
+                           ).beyond_rows == 3
+
+
+def test_the_summary_has_one_row_per_figure_with_status_verdict_and_worst_difference(pair, tmp_path):
+    committed, new = pair
+    write_figure(committed, name="moved")
+    write_figure(new, name="moved", table=TABLE.assign(phi=TABLE["phi"] * (1 + 1e-9)))
+    checks = fd.compare_figures(committed, new, fd.Tolerances(fd.Tolerance(rtol=1e-12)))
+    path = check_figures.write_summary(checks, tmp_path / "summary.csv")
+    rows = list(csv.DictReader(path.open()))
+    assert [list(r) for r in rows][0] == ["figure", "status", "beyond_tolerance", "worst"]
+    assert [(r["figure"], r["status"], r["beyond_tolerance"]) for r in rows] == [
+        ("fig", fd.IDENTICAL, "false"), ("moved", fd.NUMBERS_CHANGED, "true")]
+    assert rows[0]["worst"] == "none" and rows[1]["worst"].startswith("phi: max abs 4e-09, max rel 1e-09")
 
 
 def test_the_difference_image_is_written_as_a_png(pair, tmp_path):
@@ -248,3 +372,11 @@ def test_update_copies_changed_figures_and_removes_those_no_longer_built(pair):
     write_figure(committed, name="old_figure")
     check_figures.update(fd.compare_figures(committed, new), committed, new)
     assert [c.status for c in fd.compare_figures(committed, new)] == [fd.IDENTICAL]
+
+
+def test_a_bad_tolerance_file_exits_2_before_building_and_names_the_rule(tmp_path, capsys):
+    bad = tmp_path / "figure_check.yaml"
+    bad.write_text("fig2_tau:\n  columns:\n    tau: {rtol: 1.0e-9}\n")
+    assert check_figures.main(["--tolerances", str(bad), "--out", str(tmp_path / "out")]) == 2
+    assert "fig2_tau column tau: every tolerance needs its reason" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()

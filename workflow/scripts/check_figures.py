@@ -4,14 +4,19 @@ compare it with the committed one; `make update-figures` (--update) accepts the 
 The scratch copy is figure-check/build/: the files git knows of (tracked, with their
 working-tree changes, and untracked ones not ignored), figures/ left out, built there by
 Snakemake with this interpreter. The committed figures/ is only read, never written, unless
---update is given. The report goes to figure-check/index.html (with the committed, new and
-difference images beside it, and Snakemake's output in snakemake.log) and, as a table, to
-the terminal. Exit status: 0 when every figure is identical or within its tolerance
-(config/figure_check.yaml), 1 otherwise.
-The comparison itself is common/figure_diff.py, which the tests use too.
+--update is given. Every difference is reported with its size, in figure-check/index.html
+(with the committed, new and difference images beside it, and Snakemake's output in
+snakemake.log), as a table on the terminal, and one row per figure in
+figure-check/summary.csv (figure, status, beyond_tolerance, worst).
+
+Exit status: 0 when every figure is identical or within its tolerance (config/figure_check.yaml;
+docs/figure-checks.md), 1 when a figure moved beyond it or Snakemake failed, 2 when the
+tolerances cannot be read. (`make check-figures` itself then exits 2: make's status for a
+command that failed.) The comparison itself is common/figure_diff.py, which the tests use too.
 """
 
 import argparse
+import csv
 import hashlib
 import os
 import shutil
@@ -109,6 +114,18 @@ def write_report(checks, committed: Path, new: Path, out: Path) -> Path:
     return index
 
 
+def write_summary(checks, path: Path) -> Path:
+    """One row per figure: figure, status, beyond_tolerance (true or false) and worst (the
+    largest difference in a few words), for scripts and CI to read."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="", encoding="utf-8") as out:
+        writer = csv.writer(out, lineterminator="\n")
+        writer.writerow(["figure", "status", "beyond_tolerance", "worst"])
+        for check in sorted(checks, key=lambda c: c.name):
+            writer.writerow([check.name, check.status, "false" if check.passed else "true", check.worst()])
+    return path
+
+
 def update(checks, committed: Path, new: Path) -> None:
     """Accept the new figures: copy every file of a figure that failed over the committed one,
     and delete committed files the pipeline no longer builds."""
@@ -136,9 +153,8 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     out = args.out.resolve()
     try:
-        tolerances = figure_diff.tolerances_from(
-            yaml.safe_load(args.tolerances.read_text()) if args.tolerances.is_file() else {})
-    except (ValueError, TypeError, AttributeError, yaml.YAMLError) as error:
+        tolerances = figure_diff.load(args.tolerances)
+    except (ValueError, TypeError, OSError, yaml.YAMLError) as error:  # a bad rule or YAML: nothing to check against
         print(f"figure check: {args.tolerances}: {error}", file=sys.stderr)
         return 2
     scratch = out / "build"
@@ -146,8 +162,9 @@ def main(argv=None) -> int:
     committed, new = ROOT / "figures", scratch / "figures"
     checks = figure_diff.compare_figures(committed, new, tolerances)
     index = write_report(checks, committed, new, out)
+    summary = write_summary(checks, out / "summary.csv")
     print(figure_diff.render_table(checks))
-    print(f"report: {os.path.relpath(index)}")
+    print(f"report: {os.path.relpath(index)}, summary: {os.path.relpath(summary)}")
     if args.update:
         update(checks, committed, new)
         return 0 if succeeded else 1

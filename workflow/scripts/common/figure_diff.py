@@ -1,20 +1,24 @@
 """What changed between two builds of the figures: the comparison behind `make check-figures`
-and behind the test that the committed figures equal a fresh build (one implementation).
+and behind the tests that check the committed figures (one implementation; docs/figure-checks.md).
 
 A figure is every file figures/<name>.* (a CSV, a PNG, a PDF; figures/claims.md is a figure
-of its own). Each file is compared with its baseline (the committed one):
+of its own). Each file is compared with its baseline (the committed one), and every
+difference is reported with its size, within the tolerance or beyond it:
 
-- CSV: the same columns and rows, then per column the largest absolute and relative
-  difference (numeric columns) or the count of changed rows (text columns); 0 is identical.
-- PNG: the count of changed pixels and the largest channel difference (0-255), and a
-  difference image: the baseline faded to grey with every changed pixel in red.
-- PDF and any other file: identical bytes or not (the builds are deterministic).
+- CSV: the same columns and rows, then every changed column judged under its rule
+  (common/figure_tolerances.py, from config/figure_check.yaml): its largest absolute and
+  relative difference, how many rows changed and how many moved beyond the tolerance.
+- PNG: matplotlib's own RMS difference (matplotlib.testing.compare.compare_images, on the
+  0-255 scale), against the figure's perceptual tolerance; the count of changed pixels, the
+  largest channel difference, and a difference image (the baseline faded to grey with every
+  changed pixel in red) to show where.
+- PDF: identical bytes or not, shown and never compared (its bytes follow the numbers, which
+  are compared, and the PNG, which is).
+- Any other file (claims.md): identical or not, with the changed lines.
 
-The files' results combine into one status per figure (STATUSES), which passes or fails
-against the figure's Tolerance. pytest-mpl's summary (baseline, result and difference image
-side by side) is the model of the HTML report; this one also reports the numbers.
-Matplotlib's own matplotlib.testing.compare gives an RMS per image, which says neither how
-many pixels moved nor which numbers did, hence this module.
+The files' results combine into one status per figure (STATUSES); a figure passes when its
+status is one of PASSING. pytest-mpl's summary (baseline, result and difference image side
+by side) is the model of the HTML report; this one also reports the numbers.
 """
 
 from __future__ import annotations
@@ -23,12 +27,17 @@ import dataclasses
 import difflib
 import html
 import io
-import math
+import shutil
+import tempfile
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from PIL import Image
+
+# the tolerances, imported here too so that callers of the comparison need one module
+from .figure_tolerances import (ColumnDiff, ColumnRule, Floor, Tolerance, Tolerances, judge_column, load,  # noqa: F401
+                                tolerances_from)
 
 # One status per figure, most serious first (the report sorts by it).
 MISSING = "missing"  # the pipeline builds it, but no committed file
@@ -39,52 +48,17 @@ ROWS_CHANGED = "rows changed"  # the CSV's number of rows differs
 NUMBERS_CHANGED = "numbers changed"  # the CSV's values moved beyond the tolerance
 TEXT_CHANGED = "text changed"  # a text figure (claims.md) differs
 FORMAT_CHANGED = "format changed"  # the CSV's bytes differ, its values do not
-PIXELS_ONLY = "pixels only"  # the CSV is identical, the PNG is not
-PDF_ONLY = "pdf only"  # the CSV and PNG are identical, the PDF is not
-WITHIN_TOLERANCE = "within tolerance"  # the CSV's values moved, by no more than the tolerance
+PIXELS_CHANGED = "pixels changed"  # the PNG moved beyond its perceptual tolerance
+WITHIN_TOLERANCE = "within tolerance"  # something moved, nothing beyond its tolerance
+PDF_ONLY = "pdf only"  # only the PDF's bytes differ (shown, not compared)
 IDENTICAL = "identical"
 STATUSES = (MISSING, NOT_BUILT, CORRUPT, COLUMNS_CHANGED, ROWS_CHANGED, NUMBERS_CHANGED, TEXT_CHANGED,
-            FORMAT_CHANGED, PIXELS_ONLY, PDF_ONLY, WITHIN_TOLERANCE, IDENTICAL)
-PASSING = (WITHIN_TOLERANCE, IDENTICAL)
+            FORMAT_CHANGED, PIXELS_CHANGED, WITHIN_TOLERANCE, PDF_ONLY, IDENTICAL)
+PASSING = (WITHIN_TOLERANCE, PDF_ONLY, IDENTICAL)
 
 # The status of one file: IDENTICAL, CHANGED, MISSING, NOT_BUILT, CORRUPT, or for a CSV
 # COLUMNS_CHANGED, ROWS_CHANGED, FORMAT_CHANGED, WITHIN_TOLERANCE, NUMBERS_CHANGED.
 CHANGED = "changed"
-
-
-@dataclasses.dataclass(frozen=True)
-class Tolerance:
-    """How far a figure may move and still pass. The defaults demand identical files.
-
-    atol, rtol: a CSV value passes when |new - baseline| <= atol + rtol * |baseline|.
-    ignore_columns: CSV columns not compared (timings, and what is derived from them).
-    ignore_images: the PNG and PDF are compared and shown but never fail the figure (for a
-      chart of timings, whose pixels move with every run).
-    """
-
-    atol: float = 0.0
-    rtol: float = 0.0
-    ignore_columns: tuple[str, ...] = ()
-    ignore_images: bool = False
-
-
-def tolerances_from(mapping: dict | None) -> dict[str, Tolerance]:
-    """{figure: Tolerance} from the mapping of config/figure_check.yaml (figure -> keys of Tolerance)."""
-    fields = {f.name for f in dataclasses.fields(Tolerance)}
-    out = {}
-    for figure, keys in (mapping or {}).items():
-        unknown = sorted(set(keys or {}) - fields)
-        if unknown:
-            raise ValueError(f"figure check tolerance of {figure}: unknown key {unknown[0]!r} "
-                             f"(allowed: {', '.join(sorted(fields))})")
-        keys = dict(keys or {})
-        for key in ("atol", "rtol"):
-            if key in keys and not (isinstance(keys[key], (int, float)) and keys[key] >= 0):
-                raise ValueError(f"figure check tolerance of {figure}: {key} = {keys[key]!r} "
-                                 f"is not a number >= 0")
-        keys["ignore_columns"] = tuple(keys.get("ignore_columns", ()))
-        out[figure] = Tolerance(**keys)
-    return out
 
 
 @dataclasses.dataclass
@@ -97,32 +71,27 @@ class FileDiff:
 
 
 @dataclasses.dataclass
-class ColumnDiff:
-    """One CSV column: the largest absolute and relative difference (None for a text column)
-    and how many rows changed."""
-
-    name: str
-    changed_rows: int
-    max_abs: float | None = None
-    max_rel: float | None = None
-    within: bool = False  # within the tolerance (never for a text column)
-
-
-@dataclasses.dataclass
 class CsvDiff(FileDiff):
     columns: list[ColumnDiff] = dataclasses.field(default_factory=list)  # the changed ones only
 
     def worst(self) -> ColumnDiff | None:
-        """The column with the largest relative difference (text columns count as infinite)."""
-        key = lambda c: math.inf if c.max_rel is None else c.max_rel
-        return max(self.columns, key=key, default=None)
+        """The changed column nearest to (or furthest beyond) its tolerance; among columns
+        only shown, the one with the largest relative difference."""
+        return max(self.columns, key=_severity, default=None)
+
+
+def _severity(column: ColumnDiff):
+    return (not column.within, column.kind != "shown", column.of_tolerance,
+            -1.0 if column.max_rel is None else column.max_rel)
 
 
 @dataclasses.dataclass
 class PngDiff(FileDiff):
+    rms: float = 0.0  # matplotlib.testing.compare.compare_images' RMS difference (0-255)
     changed_pixels: int = 0
     total_pixels: int = 0
     max_channel_diff: int = 0  # the largest |new - baseline| over R, G, B, A (0-255)
+    size_changed: bool = False
     diff_image: np.ndarray | None = dataclasses.field(default=None, repr=False)  # RGBA uint8
 
 
@@ -145,20 +114,8 @@ def _read_csv(path: Path) -> pd.DataFrame | str:
         return f"{Path(path).name}: {str(error).splitlines()[0] if str(error) else type(error).__name__}"
 
 
-def _differences(old: np.ndarray, new: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """|new - old| and |new - old| / |old| elementwise; 0 where equal (NaN == NaN, inf == inf),
-    inf where one is NaN or where old is 0 and new is not."""
-    same = (old == new) | (np.isnan(old) & np.isnan(new))
-    with np.errstate(all="ignore"):
-        absolute = np.where(same, 0.0, np.abs(new - old))
-        absolute = np.where(np.isnan(absolute), math.inf, absolute)
-        relative = np.where(same, 0.0, absolute / np.abs(old))
-        relative = np.where(np.isnan(relative), math.inf, relative)
-    return absolute, relative
-
-
 def compare_csv(baseline: Path, new: Path, tolerance: Tolerance = Tolerance()) -> CsvDiff:
-    """The new CSV against the committed one: header, row count, then every value."""
+    """The new CSV against the committed one: header, row count, then every column under its rule."""
     absent = _presence(baseline, new)
     if absent:
         return CsvDiff(absent.status, absent.detail)
@@ -168,9 +125,6 @@ def compare_csv(baseline: Path, new: Path, tolerance: Tolerance = Tolerance()) -
     for side, table in (("committed", old_table), ("new", new_table)):
         if isinstance(table, str):
             return CsvDiff(CORRUPT, f"{side} CSV unreadable: {table}")
-    ignored = [c for c in tolerance.ignore_columns if c in old_table.columns or c in new_table.columns]
-    old_table = old_table.drop(columns=ignored, errors="ignore")
-    new_table = new_table.drop(columns=ignored, errors="ignore")
     old_columns, new_columns = list(old_table.columns), list(new_table.columns)
     if old_columns != new_columns:
         added = [c for c in new_columns if c not in old_columns]
@@ -179,35 +133,31 @@ def compare_csv(baseline: Path, new: Path, tolerance: Tolerance = Tolerance()) -
         return CsvDiff(COLUMNS_CHANGED, "; ".join(words) or "columns reordered")
     if len(old_table) != len(new_table):
         return CsvDiff(ROWS_CHANGED, f"{len(old_table)} rows -> {len(new_table)}")
-    columns = []
-    for name in old_columns:
-        a, b = old_table[name], new_table[name]
-        if pd.api.types.is_numeric_dtype(a) and pd.api.types.is_numeric_dtype(b):
-            a, b = a.to_numpy(float), b.to_numpy(float)
-            absolute, relative = _differences(a, b)
-            changed = int(np.count_nonzero(absolute))
-            if changed:
-                with np.errstate(all="ignore"):
-                    within = bool(np.all(absolute <= tolerance.atol + tolerance.rtol * np.abs(a)))
-                columns.append(ColumnDiff(name, changed, float(absolute.max()), float(relative.max()), within))
-        else:
-            changed = int((a.astype(str).to_numpy() != b.astype(str).to_numpy()).sum())
-            if changed:
-                columns.append(ColumnDiff(name, changed))
-    note = f"not compared: {', '.join(ignored)}" if ignored else ""
+    columns = [diff for name in old_columns if (diff := judge_column(name, old_table, new_table, tolerance))]
     if not columns:
-        return CsvDiff(IDENTICAL if ignored else FORMAT_CHANGED,
-                       note or "the same values written differently")
+        return CsvDiff(FORMAT_CHANGED, "the same values written differently")
     status = WITHIN_TOLERANCE if all(c.within for c in columns) else NUMBERS_CHANGED
-    worst = max(columns, key=lambda c: math.inf if c.max_rel is None else c.max_rel)
-    words = f"{len(columns)} column(s) changed, worst {worst.name}: {describe_column(worst)}"
-    return CsvDiff(status, "; ".join(filter(None, [words, note])), columns=columns)
+    worst = max(columns, key=_severity)
+    beyond = [c.name for c in columns if not c.within]
+    words = (f"{len(columns)} column(s) changed" + (f", {len(beyond)} beyond tolerance ({', '.join(beyond)})"
+                                                    if beyond else ", all within tolerance")
+             + f"; worst {worst.name}: {describe_column(worst)}")
+    return CsvDiff(status, words, columns=columns)
 
 
 def describe_column(column: ColumnDiff) -> str:
+    """A changed column in a few words: its sizes, rows changed and beyond, share of its tolerance."""
     if column.max_abs is None:
-        return f"{column.changed_rows} row(s) of text differ"
-    return f"max abs {column.max_abs:.3g}, max rel {column.max_rel:.3g} ({column.changed_rows} row(s))"
+        words = f"{column.changed_rows} row(s) of text differ"
+    else:
+        words = f"max abs {column.max_abs:.3g}, max rel {column.max_rel:.3g} ({column.changed_rows} row(s))"
+    if column.max_factor is not None:
+        words += f", errors moved by up to {column.max_factor:.3g} times"
+    if column.kind == "shown":
+        return words + ", shown, not compared"
+    if column.beyond_rows:
+        return words + f", {column.beyond_rows} row(s) beyond tolerance"
+    return words + f", {column.of_tolerance:.2g} of tolerance"
 
 
 def _read_png(path: Path) -> np.ndarray | str:
@@ -233,9 +183,30 @@ def difference_image(old: np.ndarray, changed: np.ndarray) -> np.ndarray:
     return out
 
 
+def matplotlib_rms(baseline: Path, new: Path, old_rgba: np.ndarray, new_rgba: np.ndarray) -> float:
+    """matplotlib.testing.compare.compare_images' RMS difference of two PNGs of one size (0-255
+    scale; over R, G, B of opaque images, with alpha otherwise): 0 when their pixels are equal.
+    It writes a difference image beside its `actual` file, so it runs on copies in a scratch
+    directory. Where one image is opaque and the other not, compare_images refuses (3 channels
+    against 4); matplotlib's calculate_rms on both as RGBA gives the RMS then."""
+    from matplotlib.testing.compare import calculate_rms, compare_images
+    from matplotlib.testing.exceptions import ImageComparisonFailure
+
+    with tempfile.TemporaryDirectory() as scratch:
+        old, fresh = Path(scratch) / "committed.png", Path(scratch) / "new.png"
+        shutil.copyfile(baseline, old)
+        shutil.copyfile(new, fresh)
+        try:
+            result = compare_images(str(old), str(fresh), tol=0, in_decorator=True)
+        except ImageComparisonFailure:
+            return float(calculate_rms(old_rgba.astype(np.int16), new_rgba.astype(np.int16)))
+    return 0.0 if result is None else float(result["rms"])
+
+
 def compare_png(baseline: Path, new: Path) -> PngDiff:
-    """Pixel by pixel: how many pixels changed, by how much at most, and where (diff_image).
-    Images of different sizes are compared on the larger canvas, padded with transparency."""
+    """matplotlib's RMS, and pixel by pixel how many pixels changed, by how much at most, and
+    where (diff_image). Images of different sizes have no RMS; they are compared on the
+    larger canvas, padded with transparency, and always count as beyond tolerance."""
     absent = _presence(baseline, new)
     if absent:
         return PngDiff(absent.status, absent.detail)
@@ -243,8 +214,8 @@ def compare_png(baseline: Path, new: Path) -> PngDiff:
     for side, image in (("committed", old), ("new", fresh)):
         if isinstance(image, str):
             return PngDiff(CORRUPT, f"{side} PNG unreadable: {image}")
-    detail = ""
-    if old.shape != fresh.shape:
+    detail, rms, resized = "", 0.0, old.shape != fresh.shape
+    if resized:
         detail = f"size {old.shape[1]}x{old.shape[0]} -> {fresh.shape[1]}x{fresh.shape[0]}"
         shape = (max(old.shape[0], fresh.shape[0]), max(old.shape[1], fresh.shape[1]), 4)
         old, fresh = (np.pad(a, [(0, shape[0] - a.shape[0]), (0, shape[1] - a.shape[1]), (0, 0)])
@@ -254,11 +225,14 @@ def compare_png(baseline: Path, new: Path) -> PngDiff:
     count = int(changed.sum())
     if not count and Path(baseline).read_bytes() != Path(new).read_bytes():
         detail = "the same pixels, different bytes"
-    result = PngDiff(CHANGED if count else IDENTICAL, detail, changed_pixels=count, total_pixels=changed.size,
-                     max_channel_diff=int(delta.max()))
+    if count and not resized:
+        rms = matplotlib_rms(baseline, new, old, fresh)
+    result = PngDiff(CHANGED if count else IDENTICAL, detail, rms=rms, changed_pixels=count, total_pixels=changed.size,
+                     max_channel_diff=int(delta.max()), size_changed=resized)
     if count:
         result.diff_image = difference_image(old, changed)
-        result.detail = detail or f"{count} of {changed.size} pixels changed, max channel diff {result.max_channel_diff}"
+        result.detail = detail or (f"RMS {rms:.3g}: {count} of {changed.size} pixels changed, "
+                                   f"max channel diff {result.max_channel_diff}")
     return result
 
 
@@ -300,6 +274,27 @@ class FigureCheck:
         return f"{self.name}: {self.status}" + (" - " + "; ".join(words) if words else "") + (
             " [" + "; ".join(self.notes) + "]" if self.notes else "")
 
+    def worst(self) -> str:
+        """The largest difference in a few words (figure-check/summary.csv): a file's failure,
+        else the CSV column nearest to or furthest beyond its tolerance and the PNG's RMS,
+        else the PDF; "none" for identical files."""
+        for suffix, diff in self.files.items():
+            if diff.status in (MISSING, NOT_BUILT, CORRUPT, COLUMNS_CHANGED, ROWS_CHANGED, FORMAT_CHANGED):
+                return f"{suffix[1:] or 'files'}: {diff.status}" + (f" ({diff.detail})" if diff.detail else "")
+        parts = []
+        csv = self.files.get(".csv")
+        if isinstance(csv, CsvDiff) and csv.columns:
+            column = csv.worst()
+            parts.append(f"{column.name}: {describe_column(column)}")
+        parts += [f"{suffix[1:]}: {diff.detail}" for suffix, diff in self.files.items()
+                  if suffix not in (".csv", ".png", ".pdf") and diff.status != IDENTICAL]
+        png = self.files.get(".png")
+        if isinstance(png, PngDiff) and png.status == CHANGED:
+            parts.append(f"png: {_png_cell(png)}")
+        if not parts and self.files.get(".pdf", FileDiff(IDENTICAL)).status != IDENTICAL:
+            parts.append("pdf differs (shown, not compared)")
+        return "; ".join(parts) or "none"
+
 
 def compare_file(baseline: Path, new: Path, tolerance: Tolerance = Tolerance()) -> FileDiff:
     suffix = Path(new).suffix
@@ -311,7 +306,7 @@ def compare_file(baseline: Path, new: Path, tolerance: Tolerance = Tolerance()) 
 
 
 def figure_status(files: dict[str, FileDiff], tolerance: Tolerance = Tolerance()) -> tuple[str, list[str]]:
-    """The figure's status from its files' comparisons, and notes on what did not count."""
+    """The figure's status from its files' comparisons, and notes on what was shown, not compared."""
     statuses = {suffix: diff.status for suffix, diff in files.items()}
     for status in (MISSING, NOT_BUILT, CORRUPT):
         if status in statuses.values():
@@ -324,16 +319,25 @@ def figure_status(files: dict[str, FileDiff], tolerance: Tolerance = Tolerance()
         return TEXT_CHANGED, []
     if csv == FORMAT_CHANGED:
         return FORMAT_CHANGED, []
-    image_changes = [s for s in (".png", ".pdf") if statuses.get(s, IDENTICAL) != IDENTICAL]
-    if csv == WITHIN_TOLERANCE:
-        return WITHIN_TOLERANCE, [f"{s[1:]} differs (within the figure's tolerance)" for s in image_changes]
-    if image_changes and tolerance.ignore_images:
-        return IDENTICAL, [f"{', '.join(s[1:] for s in image_changes)} differ(s): not compared (timings)"]
-    if ".png" in image_changes:
-        return PIXELS_ONLY, []
-    if ".pdf" in image_changes:
-        return PDF_ONLY, []
-    return IDENTICAL, []
+    notes = []
+    png = files.get(".png")
+    if isinstance(png, PngDiff) and png.status == CHANGED:
+        moved = {c.name for c in getattr(files.get(".csv"), "columns", [])}
+        drawn = [c for c in tolerance.png_shown_when_changed if c in moved]
+        if drawn:
+            notes.append(f"png: RMS {png.rms:.3g}, shown, not compared: it draws {', '.join(drawn)}, "
+                         "which changed within tolerance")
+        elif png.size_changed or png.rms > tolerance.png_rms:
+            return PIXELS_CHANGED, [f"png: RMS {png.rms:.3g} > {tolerance.png_rms:g}" if not png.size_changed
+                                    else f"png: {png.detail}"]
+        else:
+            notes.append(f"png: RMS {png.rms:.3g} <= {tolerance.png_rms:g}")
+    pdf_differs = statuses.get(".pdf", IDENTICAL) != IDENTICAL
+    if pdf_differs:
+        notes.append("pdf differs: shown, not compared")
+    if csv == WITHIN_TOLERANCE or (png is not None and png.status == CHANGED):
+        return WITHIN_TOLERANCE, notes
+    return (PDF_ONLY if pdf_differs else IDENTICAL), notes
 
 
 def compare_figure(name: str, baseline_dir: Path, new_dir: Path, tolerance: Tolerance = Tolerance()) -> FigureCheck:
@@ -356,10 +360,11 @@ def figure_names(*directories: Path) -> list[str]:
                    if p.is_file() and not p.name.startswith(".")})
 
 
-def compare_figures(baseline_dir: Path, new_dir: Path, tolerances: dict[str, Tolerance] | None = None) -> list[FigureCheck]:
-    """Every figure of either directory, the failing ones first (most serious status first)."""
-    tolerances = tolerances or {}
-    checks = [compare_figure(name, baseline_dir, new_dir, tolerances.get(name, Tolerance()))
+def compare_figures(baseline_dir: Path, new_dir: Path, tolerances: Tolerances | None = None) -> list[FigureCheck]:
+    """Every figure of either directory, each under its tolerance (a figure the config does not
+    name: the defaults), the failing ones first (most serious status first)."""
+    tolerances = tolerances or Tolerances()
+    checks = [compare_figure(name, baseline_dir, new_dir, tolerances.of(name))
               for name in figure_names(baseline_dir, new_dir)]
     return sorted(checks, key=lambda c: (c.passed, STATUSES.index(c.status), c.name))
 
@@ -372,9 +377,10 @@ def _csv_cell(diff: FileDiff | None) -> str:
     if isinstance(diff, CsvDiff) and diff.columns:
         worst = diff.worst()
         more = f" (+{len(diff.columns) - 1} col)" if len(diff.columns) > 1 else ""
-        if worst.max_abs is None:
-            return f"{worst.name}: {worst.changed_rows} rows{more}"
-        return f"{worst.name}: abs {worst.max_abs:.3g} rel {worst.max_rel:.3g}{more}"
+        size = (f"{worst.changed_rows} rows" if worst.max_abs is None else f"rel {worst.max_rel:.2g}")
+        share = ("shown" if worst.kind == "shown" else f"{worst.beyond_rows} beyond" if worst.beyond_rows
+                 else f"{worst.of_tolerance:.2g} of tol")
+        return f"{worst.name}: {size}, {share}{more}"
     if diff.status == IDENTICAL:
         return "0"
     return diff.status
@@ -384,7 +390,10 @@ def _png_cell(diff: FileDiff | None) -> str:
     if diff is None:
         return "-"
     if isinstance(diff, PngDiff) and diff.status in (IDENTICAL, CHANGED):
-        return f"{diff.changed_pixels} px, max {diff.max_channel_diff}" if diff.changed_pixels else "0"
+        if not diff.changed_pixels:
+            return "0"
+        return (f"size changed, {diff.changed_pixels} px" if diff.size_changed
+                else f"RMS {diff.rms:.2g}, {diff.changed_pixels} px")
     return diff.status
 
 
@@ -396,7 +405,7 @@ def _pdf_cell(diff: FileDiff | None) -> str:
 
 def render_table(checks: list[FigureCheck]) -> str:
     """The report as a plain-text table for the terminal, with a closing verdict."""
-    header = ("figure", "status", "CSV: worst column", "PNG: changed", "PDF", "other")
+    header = ("figure", "status", "CSV: worst column", "PNG", "PDF", "other")
     rows = [(c.name, c.status + ("" if c.passed else " *"), _csv_cell(c.files.get(".csv")),
              _png_cell(c.files.get(".png")), _pdf_cell(c.files.get(".pdf")),
              ", ".join(f"{s[1:] or 'files'}: {_pdf_cell(d)}" for s, d in c.files.items()
@@ -436,6 +445,10 @@ small { color: #555; }
 """
 
 
+def _number(x: float | None) -> str:
+    return "-" if x is None else f"{x:.3g}"
+
+
 def _numbers_html(check: FigureCheck) -> str:
     parts = []
     for suffix, diff in check.files.items():
@@ -447,12 +460,15 @@ def _numbers_html(check: FigureCheck) -> str:
             parts.append(f"<details><summary>changed lines</summary><pre>{html.escape(diff.excerpt)}</pre></details>")
         if isinstance(diff, CsvDiff) and diff.columns:
             rows = "".join(
-                f"<tr><td style='text-align:left'>{html.escape(c.name)}</td>"
-                f"<td>{'-' if c.max_abs is None else f'{c.max_abs:.3g}'}</td>"
-                f"<td>{'-' if c.max_rel is None else f'{c.max_rel:.3g}'}</td><td>{c.changed_rows}</td></tr>"
+                f"<tr><td style='text-align:left'>{html.escape(c.name)}</td><td>{html.escape(c.kind)}</td>"
+                f"<td>{_number(c.max_abs)}</td><td>{_number(c.max_rel)}</td><td>{_number(c.max_factor)}</td>"
+                f"<td>{c.changed_rows}</td><td>{c.beyond_rows}</td>"
+                f"<td>{'-' if c.kind == 'shown' else f'{c.of_tolerance:.2g}'}</td>"
+                f"<td style='text-align:left'><small>{html.escape(c.note)}</small></td></tr>"
                 for c in diff.columns)
-            parts.append("<table class='numbers'><tr><th>column</th><th>max abs</th><th>max rel</th>"
-                         f"<th>rows changed</th></tr>{rows}</table>")
+            parts.append("<table class='numbers'><tr><th>column</th><th>rule</th><th>max abs</th><th>max rel</th>"
+                         "<th>errors moved</th><th>rows changed</th><th>beyond</th><th>of tolerance</th>"
+                         f"<th></th></tr>{rows}</table>")
     parts += [f"<div><small>{html.escape(n)}</small></div>" for n in check.notes]
     return "".join(parts)
 
@@ -490,9 +506,13 @@ def render_html(checks: list[FigureCheck], images: dict[str, dict[str, str]] | N
     buffer.write(f"<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
                  f"<style>{_STYLE}</style></head><body>\n<h1>{html.escape(title)}</h1>\n"
                  f"<p class='verdict'>{html.escape(verdict)}</p>\n"
-                 "<p><small>Committed figures/ against a fresh build of every figure. CSV: the largest "
-                 "absolute and relative difference per changed column (0: identical); PNG: changed "
-                 "pixels and the largest channel difference (0-255); PDF: identical bytes or not. "
+                 "<p><small>Committed figures/ against a fresh build of every figure, every difference "
+                 "shown with its size. CSV: per changed column its rule (config/figure_check.yaml), the "
+                 "largest absolute and relative difference, how far errors moved, the rows changed and "
+                 "beyond tolerance, and the largest difference as a share of its tolerance (above 1 is "
+                 "beyond); PNG: matplotlib's RMS difference (0-255), the changed pixels and the largest "
+                 "channel difference; PDF: identical bytes or not (shown, never compared). "
+                 "docs/figure-checks.md explains the tolerances; "
                  "<code>make update-figures</code> accepts the new figures.</small></p>\n"
                  "<table class='figures'><thead><tr><th>figure</th><th>status</th><th>numbers</th>"
                  f"<th>images</th></tr></thead><tbody>{rows}</tbody></table>\n</body></html>\n")

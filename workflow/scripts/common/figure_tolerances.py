@@ -1,0 +1,357 @@
+"""How far a figure may move between two builds and still count as the same figure: the rules
+of config/figure_check.yaml, and the judgement of one CSV column under its rule. The figure
+check (common/figure_diff.py) and the tests that check the committed figures use both;
+docs/figure-checks.md explains every rule and why its number is what it is.
+
+A column's rule has one of these kinds:
+
+  number       |new - old| <= atol + rtol |old|. `scale: s` instead of atol gives the floor
+               atol = rtol s, for values that cross zero or are differences of numbers of size s.
+  error        a relative error. Errors below `floor` (a method's own accuracy) count as the
+               floor; old and new agree when the larger is at most `factor` times the smaller.
+  approximate  a numerical method's value, good only to its own error (the column `error`, of
+               kind error): |new - old| <= atol + factor max(err_old, err_new, floor) |old|.
+  status       a verdict drawn from an error: a changed row counts only where its `error`
+               column moved by more than that column's factor, or has no finite error.
+  shown        reported with its size, never compared.
+
+A numeric column without a rule of its own follows the figure's `numbers` rule (kind number,
+by default that of `defaults:`); a text column without one must not change.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+import pandas as pd
+
+KINDS = ("number", "error", "approximate", "status", "shown")
+
+
+@dataclasses.dataclass(frozen=True)
+class Floor:
+    """An error floor: one value, or one per value of the column `by` (a value not listed: 0)."""
+
+    value: float = 0.0
+    by: str | None = None
+    values: tuple[tuple[str, float], ...] = ()
+
+    def summary(self) -> str:
+        if self.by is None:
+            return f"{self.value:g}"
+        return f"by {self.by} (" + ", ".join(f"{key} {value:g}" for key, value in self.values) + ")"
+
+    def of(self, table: pd.DataFrame) -> np.ndarray:
+        """The floor of every row of table."""
+        if self.by is None or self.by not in table:
+            return np.full(len(table), self.value)
+        lookup = dict(self.values)
+        return table[self.by].astype(str).map(lambda key: lookup.get(key, 0.0)).to_numpy(float)
+
+
+@dataclasses.dataclass(frozen=True)
+class ColumnRule:
+    """How one CSV column may move (the kinds: this module's docstring). why: the reason."""
+
+    kind: str = "number"
+    rtol: float = 0.0
+    atol: float = 0.0
+    factor: float = 1.0
+    floor: Floor = Floor()
+    error: str | None = None
+    why: str = ""
+
+    def summary(self) -> str:
+        """The rule in a few words, as docs/figure-checks.md tabulates it."""
+        if self.kind == "shown":
+            return "shown, not compared"
+        if self.kind == "error":
+            return f"error: within a factor {self.factor:g} above the floor {self.floor.summary()}"
+        if self.kind == "approximate":
+            return f"approximate: good to its error ({self.error})" + (f", atol {self.atol:g}" if self.atol else "")
+        if self.kind == "status":
+            return f"status: a change counts where {self.error} moved beyond its factor"
+        return f"rtol {self.rtol:g}" + (f", atol {self.atol:g}" if self.atol else "")
+
+
+@dataclasses.dataclass(frozen=True)
+class Tolerance:
+    """How far one figure may move. The defaults demand identical files (but the PDF, which
+    is always shown and never compared: its bytes follow the numbers, which are).
+
+    rtol, atol: the rule of every numeric column not in `columns`.
+    columns: column name -> ColumnRule.
+    png_rms: the PNG passes when matplotlib's compare_images RMS (0-255) is at most this.
+    png_shown_when_changed: columns the PNG draws whose tolerated changes move it visibly
+      (a recoloured cell, a timing): where one of them changed, the PNG is shown, not compared.
+    """
+
+    rtol: float = 0.0
+    atol: float = 0.0
+    columns: Mapping[str, ColumnRule] = dataclasses.field(default_factory=dict)
+    png_rms: float = 0.0
+    png_shown_when_changed: tuple[str, ...] = ()
+
+    def rule(self, column: str) -> ColumnRule:
+        return self.columns.get(column) or ColumnRule("number", self.rtol, self.atol)
+
+    def png_summary(self) -> str:
+        """The PNG's rule in a few words, as docs/figure-checks.md tabulates it."""
+        rule = f"RMS <= {self.png_rms:g}"
+        if self.png_shown_when_changed:
+            rule += f"; shown, not compared, where {', '.join(self.png_shown_when_changed)} changed"
+        return rule
+
+
+@dataclasses.dataclass(frozen=True)
+class Tolerances:
+    """Every figure's Tolerance; a figure the config does not name gets `default`."""
+
+    default: Tolerance = Tolerance()
+    figures: Mapping[str, Tolerance] = dataclasses.field(default_factory=dict)
+
+    def of(self, figure: str) -> Tolerance:
+        return self.figures.get(figure, self.default)
+
+
+# ---- config/figure_check.yaml ------------------------------------------------------------
+
+COLUMN_KEYS = {"kind", "rtol", "atol", "scale", "factor", "floor", "error", "why"}
+FIGURE_KEYS = {"numbers", "columns", "png"}
+PNG_KEYS = {"rms", "shown_when_changed", "why"}
+
+
+def _number(where: str, key: str, value, low: float = 0.0) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value >= low or math.isnan(value):
+        raise ValueError(f"{where}: {key} = {value!r} is not a number >= {low:g}")
+    return float(value)
+
+
+def _keys(where: str, block, allowed: set[str]) -> dict:
+    if not isinstance(block, dict):
+        raise ValueError(f"{where}: expected a mapping of {', '.join(sorted(allowed))}, got {block!r}")
+    unknown = sorted(set(block) - allowed)
+    if unknown:
+        raise ValueError(f"{where}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(allowed))})")
+    return block
+
+
+def _why(where: str, block: dict) -> str:
+    why = block.get("why")
+    if not isinstance(why, str) or not why.strip():
+        raise ValueError(f"{where}: every tolerance needs its reason, `why: ...`")
+    return " ".join(why.split())
+
+
+def _floor(where: str, spec) -> Floor:
+    if not isinstance(spec, dict):
+        return Floor(_number(where, "floor", spec))
+    _keys(f"{where} floor", spec, {"by", "values"})
+    if not isinstance(spec.get("by"), str) or not isinstance(spec.get("values"), dict) or not spec["values"]:
+        raise ValueError(f"{where}: floor by a column is {{by: <column>, values: {{<value>: <floor>, ...}}}}")
+    return Floor(0.0, spec["by"], tuple((str(k), _number(f"{where} floor", str(k), v))
+                                        for k, v in spec["values"].items()))
+
+
+def column_rule(where: str, block, numbers: ColumnRule) -> ColumnRule:
+    """A column's rule from its config block; rtol defaults to the figure's numbers rule."""
+    block = _keys(where, block, COLUMN_KEYS)
+    kind = block.get("kind", "number")
+    if kind not in KINDS:
+        raise ValueError(f"{where}: kind = {kind!r} (allowed: {', '.join(KINDS)})")
+    rtol = _number(where, "rtol", block.get("rtol", numbers.rtol))
+    if "scale" in block and "atol" in block:
+        raise ValueError(f"{where}: give atol or scale (atol = rtol * scale), not both")
+    atol = (rtol * _number(where, "scale", block["scale"]) if "scale" in block
+            else _number(where, "atol", block.get("atol", numbers.atol if kind == "number" else 0.0)))
+    factor = _number(where, "factor", block.get("factor", 1.0), low=1.0)
+    error = block.get("error")
+    if kind in ("approximate", "status") and not isinstance(error, str):
+        raise ValueError(f"{where}: a column of kind {kind} names its error column (error: <column>)")
+    if kind not in ("approximate", "status") and error is not None:
+        raise ValueError(f"{where}: only kinds approximate and status name an error column")
+    if "factor" in block and kind != "error":
+        raise ValueError(f"{where}: factor belongs to the error column (kind error)")
+    return ColumnRule(kind, rtol, atol, factor, _floor(where, block.get("floor", 0.0)), error, _why(where, block))
+
+
+def figure_tolerance(where: str, block, default: Tolerance | None = None) -> Tolerance:
+    """One figure's Tolerance from its config block, over the defaults."""
+    default = default or Tolerance()
+    block = _keys(where, block or {}, FIGURE_KEYS)
+    numbers = ColumnRule("number", default.rtol, default.atol)
+    if "numbers" in block:
+        numbers = column_rule(f"{where} numbers", block["numbers"], numbers)
+        if numbers.kind != "number":
+            raise ValueError(f"{where} numbers: the rule of every other numeric column is of kind number")
+    columns = dict(default.columns)
+    named = block.get("columns", {})
+    if not isinstance(named, dict):
+        raise ValueError(f"{where} columns: expected a mapping of column name -> rule, got {named!r}")
+    for name, spec in named.items():
+        columns[str(name)] = column_rule(f"{where} column {name}", spec, numbers)
+    for name, rule in columns.items():
+        if rule.kind in ("approximate", "status") and columns.get(rule.error, ColumnRule()).kind != "error":
+            raise ValueError(f"{where} column {name}: its error column {rule.error!r} has no rule of kind error")
+    png_rms, shown_when = default.png_rms, default.png_shown_when_changed
+    if "png" in block:
+        png = _keys(f"{where} png", block["png"], PNG_KEYS)
+        _why(f"{where} png", png)
+        png_rms = _number(f"{where} png", "rms", png.get("rms", png_rms))
+        shown_when = tuple(png.get("shown_when_changed", shown_when))
+    return Tolerance(numbers.rtol, numbers.atol, columns, png_rms, shown_when)
+
+
+def tolerances_from(mapping: dict | None) -> Tolerances:
+    """Tolerances from the mapping of config/figure_check.yaml: `defaults:` (numbers and png,
+    each with its reason) and one block per figure (numbers, columns, png); a figure not
+    named gets the defaults. Errors name the figure, the key and what is allowed."""
+    mapping = dict(mapping or {})
+    defaults = mapping.pop("defaults", None)
+    default = Tolerance()
+    if defaults is not None:
+        _keys("defaults", defaults, {"numbers", "png"})
+        for key in ("numbers", "png"):
+            if key not in defaults:
+                raise ValueError(f"defaults: needs {key}: (with its reason, why: ...)")
+        default = figure_tolerance("defaults", defaults)
+        if default.columns:
+            raise ValueError("defaults: columns belong to a figure's block")
+    return Tolerances(default, {str(name): figure_tolerance(str(name), block, default)
+                                for name, block in mapping.items()})
+
+
+def load(path: Path) -> Tolerances:
+    """config/figure_check.yaml read and checked (an absent file: identical figures demanded)."""
+    import yaml
+
+    path = Path(path)
+    return tolerances_from(yaml.safe_load(path.read_text()) if path.is_file() else None)
+
+
+# ---- one column judged under its rule ----------------------------------------------------
+
+@dataclasses.dataclass
+class ColumnDiff:
+    """One CSV column that changed: how many rows, how many beyond the tolerance, and how far.
+
+    max_abs, max_rel: the largest absolute and relative difference (None for text).
+    max_factor: error columns: the largest ratio of the two errors, each raised to the floor.
+    of_tolerance: the largest difference as a fraction of what the rule allows (above 1 is
+      beyond it; inf for text that must not change; 0 for a column only shown).
+    """
+
+    name: str
+    kind: str
+    changed_rows: int
+    beyond_rows: int = 0
+    max_abs: float | None = None
+    max_rel: float | None = None
+    max_factor: float | None = None
+    of_tolerance: float = 0.0
+    note: str = ""
+
+    @property
+    def within(self) -> bool:
+        return self.beyond_rows == 0
+
+
+def differences(old: np.ndarray, new: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """|new - old| and |new - old| / |old| elementwise; 0 where equal (NaN == NaN, inf == inf),
+    inf where one is NaN or where old is 0 and new is not."""
+    same = (old == new) | (np.isnan(old) & np.isnan(new))
+    with np.errstate(all="ignore"):
+        absolute = np.where(same, 0.0, np.abs(new - old))
+        absolute = np.where(np.isnan(absolute), math.inf, absolute)
+        relative = np.where(same, 0.0, absolute / np.abs(old))
+        relative = np.where(np.isnan(relative), math.inf, relative)
+    return absolute, relative
+
+
+def error_ratio(old: np.ndarray, new: np.ndarray, floor: np.ndarray) -> np.ndarray:
+    """Per row, the larger error over the smaller, each raised to the floor first: 1 where
+    they agree exactly (NaN and NaN too), inf where only one is NaN or one is 0 and the other not."""
+    same = (old == new) | (np.isnan(old) & np.isnan(new))
+    a, b = np.maximum(old, floor), np.maximum(new, floor)
+    with np.errstate(all="ignore"):
+        ratio = np.maximum(a, b) / np.minimum(a, b)
+    ratio = np.where(np.isnan(ratio) | (np.minimum(a, b) == 0), math.inf, ratio)
+    return np.where(same | ((a == b) & ~np.isnan(a)), 1.0, ratio)
+
+
+def _factor_share(ratio: float, factor: float) -> float:
+    """How much of its allowed factor a ratio of errors uses, in log terms (above 1 is beyond)."""
+    if ratio <= 1:
+        return 0.0
+    return math.inf if factor <= 1 else math.log(ratio) / math.log(factor)
+
+
+def _fraction(difference: np.ndarray, allowed: np.ndarray) -> float:
+    """The largest difference / allowed (0 / 0 is 0, x / 0 is inf)."""
+    with np.errstate(all="ignore"):
+        share = np.where(difference == 0, 0.0, difference / allowed)
+    share = np.where(np.isnan(share), math.inf, share)
+    return float(share.max()) if share.size else 0.0
+
+
+def _numeric(series: pd.Series) -> bool:
+    return pd.api.types.is_numeric_dtype(series)
+
+
+def judge_column(name: str, old_table: pd.DataFrame, new_table: pd.DataFrame,
+                 tolerance: Tolerance) -> ColumnDiff | None:
+    """The column `name` of two tables with the same columns and rows, judged under its rule;
+    None where it did not change at all."""
+    rule = tolerance.rule(name)
+    a, b = old_table[name], new_table[name]
+    if not (_numeric(a) and _numeric(b)):  # text: a status, a label, a rounding-dependent choice
+        changed = a.astype(str).to_numpy() != b.astype(str).to_numpy()
+        count = int(changed.sum())
+        if not count:
+            return None
+        if rule.kind == "shown":
+            return ColumnDiff(name, "shown", count, note="shown, not compared")
+        if rule.kind == "status":
+            error = tolerance.rule(rule.error)
+            e_old, e_new = (t[rule.error].to_numpy(float) for t in (old_table, new_table))
+            ratio = error_ratio(e_old, e_new, error.floor.of(old_table))
+            ratio = np.where(np.isfinite(e_old) & np.isfinite(e_new), ratio, math.inf)  # no error to weigh
+            moved = float(ratio[changed].max())
+            return ColumnDiff(name, "status", count, int((changed & (ratio > error.factor)).sum()),
+                              max_factor=moved, of_tolerance=_factor_share(moved, error.factor),
+                              note=f"a change counts where {rule.error} moved by more than {error.factor:g} times")
+        return ColumnDiff(name, "text", count, count, of_tolerance=math.inf, note="text: must not change")
+    old, new = a.to_numpy(float), b.to_numpy(float)
+    absolute, relative = differences(old, new)
+    changed = absolute != 0
+    count = int(changed.sum())
+    if not count:
+        return None
+    diff = ColumnDiff(name, rule.kind, count, max_abs=float(absolute.max()), max_rel=float(relative.max()))
+    if rule.kind == "shown":
+        diff.note = "shown, not compared"
+        return diff
+    if rule.kind == "error":
+        ratio = error_ratio(old, new, rule.floor.of(old_table))
+        diff.max_factor = float(ratio.max())
+        diff.beyond_rows = int((ratio > rule.factor).sum())
+        diff.of_tolerance = _factor_share(diff.max_factor, rule.factor)
+        diff.note = f"agree within a factor {rule.factor:g} above their floor"
+        return diff
+    if rule.kind == "approximate":
+        error = tolerance.rule(rule.error)
+        e_old, e_new = (t[rule.error].to_numpy(float) for t in (old_table, new_table))
+        own = np.fmax(np.fmax(e_old, e_new), error.floor.of(old_table))  # fmax: a NaN error counts as the floor
+        with np.errstate(all="ignore"):
+            allowed = rule.atol + error.factor * own * np.abs(old)
+        diff.note = f"good to {error.factor:g} times its own error ({rule.error})"
+    else:
+        with np.errstate(all="ignore"):
+            allowed = rule.atol + rule.rtol * np.abs(old)
+    diff.beyond_rows = int((changed & ~(absolute <= allowed)).sum())  # NaN allowed (a NaN baseline): beyond
+    diff.of_tolerance = _fraction(absolute, allowed)
+    return diff
