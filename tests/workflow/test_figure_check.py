@@ -257,6 +257,9 @@ def test_tolerances_from_the_config_name_a_bad_key_or_value():
            ({"fig": {"columns": {"s": {"kind": "status", "error": "e", "why": why}}}}, "no rule of kind error"),
            ({"fig": {"columns": {"e": {"kind": "error", "factor": 0.5, "why": why}}}}, "factor = 0.5"),
            ({"fig": {"png": {"rms": 1.0}}}, "needs its reason"),
+           ({"fig": {"png": {"shown_when_changed": "status", "why": why}}}, "a list of column names"),
+           ({"fig": {"columns": {"d": {"floor": 1e-8, "why": why}}}}, "floor belongs to the error column"),
+           ({"fig": {"numbers": {"rtol": "1e-12", "why": why}}}, "is not a number"),
            ({"defaults": {"numbers": {"rtol": 1e-12, "why": why}}}, "needs png")]
     for mapping, message in bad:
         with pytest.raises(ValueError, match=message):

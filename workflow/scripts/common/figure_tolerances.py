@@ -174,8 +174,9 @@ def column_rule(where: str, block, numbers: ColumnRule) -> ColumnRule:
         raise ValueError(f"{where}: a column of kind {kind} names its error column (error: <column>)")
     if kind not in ("approximate", "status") and error is not None:
         raise ValueError(f"{where}: only kinds approximate and status name an error column")
-    if "factor" in block and kind != "error":
-        raise ValueError(f"{where}: factor belongs to the error column (kind error)")
+    for key in ("factor", "floor"):
+        if key in block and kind != "error":
+            raise ValueError(f"{where}: {key} belongs to the error column (kind error)")
     return ColumnRule(kind, rtol, atol, factor, _floor(where, block.get("floor", 0.0)), error, _why(where, block))
 
 
@@ -202,7 +203,10 @@ def figure_tolerance(where: str, block, default: Tolerance | None = None) -> Tol
         png = _keys(f"{where} png", block["png"], PNG_KEYS)
         _why(f"{where} png", png)
         png_rms = _number(f"{where} png", "rms", png.get("rms", png_rms))
-        shown_when = tuple(png.get("shown_when_changed", shown_when))
+        shown_when = png.get("shown_when_changed", shown_when)
+        if isinstance(shown_when, str) or not all(isinstance(c, str) for c in shown_when):
+            raise ValueError(f"{where} png: shown_when_changed is a list of column names, got {shown_when!r}")
+        shown_when = tuple(shown_when)
     return Tolerance(numbers.rtol, numbers.atol, columns, png_rms, shown_when)
 
 
