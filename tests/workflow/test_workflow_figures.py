@@ -1,5 +1,6 @@
 """The built figures: tidy CSVs that recompute from their own rows, publishable images,
-byte-identical rebuilds, and committed figures/ equal to a fresh build (CI figure checks)."""
+byte-identical rebuilds, and committed figures/ equal to a fresh build within the figure
+check's tolerances (CI figure checks)."""
 
 import io
 import struct
@@ -14,6 +15,7 @@ from workflow_helpers import PAPER, ROOT, copy_workflow, snakemake
 from common import figure_diff  # the comparison of `make check-figures` (tests/workflow/conftest.py)
 
 ACCEPT = ": `make check-figures` reports every figure, `make update-figures` accepts the new ones"
+TOLERANCES = figure_diff.load(ROOT / "config" / "figure_check.yaml")
 
 
 # figure -> (columns after the scene, the library call that recomputes a group of rows)
@@ -101,15 +103,8 @@ def test_two_builds_are_byte_identical(built, tmp_path):
 
 
 @pytest.mark.parametrize("figure", PAPER)
-def test_committed_figure_csv_equals_a_fresh_build(built, figure):
-    diff = figure_diff.compare_csv(ROOT / "figures" / f"{figure}.csv", built / "figures" / f"{figure}.csv")
-    assert diff.status == figure_diff.IDENTICAL, f"figures/{figure}.csv: {diff.status} ({diff.detail}){ACCEPT}"
-
-
-@pytest.mark.parametrize("ext", ["png", "pdf"])
-@pytest.mark.parametrize("figure", PAPER)
-def test_committed_figure_image_equals_a_fresh_build(built, figure, ext):
-    # the images are deterministic (fixed style, stripped metadata), so a stale one shows here
-    compare = figure_diff.compare_png if ext == "png" else figure_diff.compare_pdf
-    diff = compare(ROOT / "figures" / f"{figure}.{ext}", built / "figures" / f"{figure}.{ext}")
-    assert diff.status == figure_diff.IDENTICAL, f"figures/{figure}.{ext}: {diff.status} ({diff.detail}){ACCEPT}"
+def test_committed_figure_equals_a_fresh_build_within_its_tolerance(built, figure):
+    # the comparison and tolerances of `make check-figures` (config/figure_check.yaml,
+    # docs/figure-checks.md): rounding that differs between CPUs passes, a stale CSV or PNG fails
+    check = figure_diff.compare_figure(figure, ROOT / "figures", built / "figures", TOLERANCES.of(figure))
+    assert check.passed, f"figures/{figure}: {check.summary()}{ACCEPT}"
