@@ -1,8 +1,9 @@
 # `make` builds every figure; `make test` runs every test. Both create .venv on first use
 # (pinned versions from requirements.lock, then this package in editable mode).
 # `make check-figures` rebuilds every figure in figure-check/build/ and reports which moved
-# against the committed figures/ (figure-check/index.html; exit 1 if any changed);
-# `make update-figures` accepts them (copies them over figures/).
+# beyond their tolerance (config/figure_check.yaml) against the committed figures/
+# (figure-check/index.html and summary.csv); the script exits 1 when one did, and make then
+# exits 2 (docs/figure-checks.md). `make update-figures` accepts them (copies them over figures/).
 
 PYTHON ?= python3
 VENV := .venv

@@ -1,8 +1,10 @@
 # For forks of this repository on GitHub: every test, then the figure check, on each push
 # and pull request. The project's own CI is .ci/run (the same two commands).
 # `make check-figures` rebuilds every figure in a scratch copy and compares it with the
-# committed figures/; when a figure moved, figure-check/ (index.html with the committed,
-# new and difference images, and Snakemake's log) is uploaded as the artifact
+# committed figures/, within the tolerances of config/figure_check.yaml (rounding that differs
+# between this runner's CPU and the one that built figures/ passes: docs/figure-checks.md);
+# when a figure moved beyond them, figure-check/ (index.html with the committed, new and
+# difference images, summary.csv, and Snakemake's log) is uploaded as the artifact
 # "figure-check": download it and open index.html. `make update-figures` accepts a change.
 name: figures
 

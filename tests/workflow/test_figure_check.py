@@ -377,6 +377,25 @@ def test_update_copies_changed_figures_and_removes_those_no_longer_built(pair):
     assert [c.status for c in fd.compare_figures(committed, new)] == [fd.IDENTICAL]
 
 
+def test_the_docs_tabulate_every_committed_rule():
+    """docs/figure-checks.md's table of tolerances has one row per rule of config/figure_check.yaml,
+    its rule column as the loader reads the file (so the page cannot go stale unnoticed)."""
+    tolerances = fd.load(check_figures.ROOT / "config" / "figure_check.yaml")
+    default = tolerances.default
+    rules = [("every figure", "every numeric column", fd.ColumnRule("number", default.rtol, default.atol).summary()),
+             ("every figure", "PNG", default.png_summary())]
+    for name, tolerance in tolerances.figures.items():
+        if (tolerance.rtol, tolerance.atol) != (default.rtol, default.atol):
+            rules.append((name, "every numeric column", tolerance.rule("").summary()))
+        rules += [(name, column, rule.summary()) for column, rule in tolerance.columns.items()]
+        if (tolerance.png_rms, tolerance.png_shown_when_changed) != (default.png_rms, default.png_shown_when_changed):
+            rules.append((name, "PNG", tolerance.png_summary()))
+    page = (check_figures.ROOT / "docs" / "figure-checks.md").read_text()
+    table = page.split("| figure | column | rule | why |\n| --- | --- | --- | --- |\n", 1)[1].split("\n\n", 1)[0]
+    tabulated = [tuple(cell.strip() for cell in line.strip("|").split("|")[:3]) for line in table.splitlines()]
+    assert tabulated == rules
+
+
 def test_a_bad_tolerance_file_exits_2_before_building_and_names_the_rule(tmp_path, capsys):
     bad = tmp_path / "figure_check.yaml"
     bad.write_text("fig2_tau:\n  columns:\n    tau: {rtol: 1.0e-9}\n")
