@@ -27,10 +27,11 @@ defaults:
     atol: 0.0
     why: >
       the closed forms' values: rounding moves them by a few ulps between CPUs (up to 2e-15
-      relative seen on an AVX2 machine against this one), and the closed form's own error
-      against 50-digit mpmath stays below 1e-13 (figures/stability_map.csv, closed-form
-      rows); a physical change moves them far more (one part in a million of g moves u by
-      1e-6). 1e-12 lies between, a factor 500 from each.
+      relative seen between an AMD EPYC without AVX-512 and the machine that built
+      figures/), and the closed form's own error against 50-digit mpmath stays below 1e-13
+      (figures/stability_map.csv, closed-form rows); a physical change moves them far more
+      (one part in a million of g moves u by 1e-6). 1e-12 is 500 times the rounding seen
+      and a millionth of that change.
   png:
     rms: 0.5
     why: >
