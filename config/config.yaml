@@ -379,7 +379,7 @@ dem_scene:
     3d_fig5_core: {D: 3, nu: 0.25, e: 0.85, phi: [1.0, 4.0], stage: 1}   # Fig. 5's nu and e
     3d_elastic_core: {D: 3, nu: 0.25, e: 1.0, phi: [4.0], stage: 1}      # the null: e = 1
     2d_fig3: {D: 2, nu: 0.34, e: 0.83, phi: [2.0, 4.0, 8.0], stage: 1}  # Fig. 3's, in 2D
-    2d_elastic: {D: 2, nu: 0.34, e: 1.0, phi: [4.0], stage: 1}
+    2d_elastic: {D: 2, nu: 0.34, e: 1.0, phi: [2.0, 4.0, 8.0], stage: 1}  # the density's null, every 2D phi
     3d_fig5: {D: 3, nu: 0.25, e: 0.85, phi: [2.0, 3.0, 6.0], stage: 2}
     3d_elastic: {D: 3, nu: 0.25, e: 1.0, phi: [2.0], stage: 2}
     3d_restitution: {D: 3, nu: 0.25, e: [0.5, 0.83, 0.95, 0.99], phi: [4.0], stage: 2}

@@ -71,7 +71,7 @@ facts:
     quote: >-
       So, the region around the intruder its {\it hotter} than the region without intruder.
 
-  - id: lambda_F_definition
+  - id: lambda_f_definition
     kind: paper_claim
     statement: >-
       The temperature without the intruder decays inward on the scale 1/lambda_F, with

@@ -86,7 +86,8 @@ def _numerical_overlap(s, a, R, D):
 
 
 @pytest.mark.parametrize("D", [2, 3])
-@pytest.mark.parametrize("s, R", [(0.5, 0.45), (0.5, 0.55), (0.12, 0.2), (0.05, 0.3), (0.9, 1.0)])
+@pytest.mark.parametrize("s, R", [(0.5, 0.45), (0.5, 0.55), (0.12, 0.2), (0.05, 0.3), (0.9, 1.0),
+                                  (0.03, 0.05)])  # the last: the bin's ball inside the grain (R < a - s)
 def test_a_grains_overlap_with_a_ball_is_exact(D, s, R):
     a = 0.1
     assert float(overlap_with_ball(np.array([a]), R, np.array([s]), D)[0]) == pytest.approx(

@@ -28,7 +28,8 @@ def _check_boxes():
 _check_boxes()
 _SCENE_SOURCES = Path(LIBRARY[0]).parent / "dem"
 # What a run's engine job depends on (its box, input script and the frame reduction), and what
-# its measurement depends on besides: editing the analysis re-measures, never re-simulates.
+# its measurement depends on besides: editing the analysis re-measures the runs whose frames'
+# sums are in results/ (this machine's), never re-simulates; a committed run is not re-measured.
 SCENE_ENGINE = [str(_SCENE_SOURCES / n) for n in ("__init__.py", "gas.py", "gas_input.py", "analysis.py",
                                                   "radial.py")] + ["workflow/scripts/common/lammps.py"]
 SCENE_ANALYSIS = [str(_SCENE_SOURCES / "gas_analysis.py"), "workflow/scripts/common/dem_scene_data.py"]
@@ -119,8 +120,10 @@ rule collect_dem_scene:
         profiles="results/dem_scene/stage{stage}/profiles.csv",
         relaxation="results/dem_scene/stage{stage}/relaxation.csv",
     params:
-        keep=lambda w: [r for r in scene_runs(w.stage) if r in SCENE_COMMITTED],
-        order=lambda w: scene_runs(w.stage),
+        # every committed run the sweep still asks for, of any stage: publishing an early stage
+        # again must not drop the later stages' runs
+        keep=[r for r in SCENE_RUNS if r in SCENE_COMMITTED],
+        order=list(SCENE_RUNS),
     wildcard_constraints:
         stage=r"\d+",
     log:

@@ -93,19 +93,20 @@ c.legend(fontsize=7)
 pts = select(table, field="exact")
 pts = pts[np.isfinite(pts["deficit_dem"])]
 if len(pts):
-    for form, marker in (("corrected", "o"), ("printed", "^")):
-        m = pts[pts["expansion"] == form]
-        d.errorbar(m["alpha_dT_model"], m["deficit_dem"], yerr=SE * m["deficit_err"], marker=marker, linestyle="none",
-                   capsize=2, label=f"against α ΔT (centre), {form} C", markerfacecolor="white")
     m = pts[pts["expansion"] == "corrected"]
-    d.plot(m["alpha_dT_shell_model"], m["deficit_dem"], "kx", label="against C <T1 − T2>shell / T0, corrected")
-    span = np.r_[pts["alpha_dT_model"], pts["alpha_dT_shell_model"]]
-    span = span[span > 0]
-    line = np.geomspace(span.min() / 2, span.max() * 2, 50)
-    d.plot(line, line, color="0.5", linewidth=0.8, label="deficit = prediction")
+    d.errorbar(m["alpha_dT_model"], m["deficit_dem"], yerr=SE * m["deficit_err"], marker="o", linestyle="none",
+               capsize=2, markerfacecolor="white", label="against αΔT at the centre (the paper's), corrected C")
+    d.errorbar(m["alpha_dT_shell_model"], m["deficit_dem"], yerr=SE * m["deficit_err"], marker="s", linestyle="none",
+               capsize=2, color="k", markerfacecolor="white", label="against C <T1 − T2>shell / T0, corrected C")
+    top = 1.3 * float(np.nanmax(np.r_[m["alpha_dT_model"], m["deficit_dem"] + SE * m["deficit_err"]]))
+    d.plot([0, top], [0, top], color="0.5", linewidth=0.8, label="deficit = prediction")
     d.axhline(0.0, color="0.3", linewidth=0.6)
-    d.set_xscale("log")
-    d.legend(fontsize=6)
+    d.set_xlim(0, top)
+    printed = pts[(pts["expansion"] == "printed") & (pts["D"] == 2)]
+    if len(printed):
+        d.text(0.98, 0.04, "printed 2D C: αΔT = " + ", ".join(f"{x:.2g}" for x in printed["alpha_dT_model"])
+               + " (off the axis)", transform=d.transAxes, ha="right", fontsize=7, color="0.3")
+    d.legend(fontsize=6, loc="upper left")
 else:
     panel_note(d, "no point with its e = 1 null yet")
 d.set(xlabel="model's density contrast", ylabel="1 − (ν1/ν2) / (ν1/ν2 at e = 1)", title="(d) the shell less dense?")

@@ -29,6 +29,9 @@ K_B_LAMMPS = 1.3806504e-16
 
 INTRUDERS = ("free", "held", "none")
 
+#: The first steps of every run are dumped densely (the rerun check's reference): the melt must be longer.
+START_STEPS = 400
+
 #: Lattice spacing of the initial packing in grain diameters (>= 1: no grain overlaps).
 LATTICE_CLEARANCE = 1.01
 
@@ -89,8 +92,8 @@ class GasBox:
     r0_ratio: float | None = None
     dt_fraction: float = 0.05
     melt_s: float = 0.05
-    sim_time_s: float = 2.0
-    measured_from_s: float = 0.5
+    sim_time_s: float = 1.3
+    measured_from_s: float = 0.3
     frame_every_s: float = 0.004
 
     def __post_init__(self):
@@ -144,6 +147,9 @@ class GasBox:
         if self.thermostat_damp_s >= self.sim_time_s:
             refuse("thermostat_damp_s", self.thermostat_damp_s,
                    f"a bath coupling time shorter than the run: thermostat_damp_s < sim_time_s = {self.sim_time_s:g} s")
+        if self.melt_steps <= START_STEPS:
+            refuse("melt_s", self.melt_s, f"longer than the {START_STEPS} densely dumped first steps, "
+                   f"{START_STEPS * self.dt:.3g} s")
         if self.frame_every_s < self.dt:
             refuse("frame_every_s", self.frame_every_s, f"at least one timestep, {self.dt:.3g} s")
         half = self.box_cm / 2.0

@@ -17,13 +17,12 @@ Atom types: 1 grains, 2 the intruder.
 
 from __future__ import annotations
 
-from .gas import GasBox
+from .gas import START_STEPS, GasBox
 
 DUMP_COLUMNS = ("id", "type", "radius", "x", "y", "z", "vx", "vy", "vz")
 
 #: The first steps of a few grains and the intruder, dumped densely: the reference of the
 #: check that a committed input reruns (chaos makes long horizons diverge between machines).
-START_STEPS = 400
 START_EVERY = 50
 START_GRAINS = 40
 START_COLUMNS = ("id", "type", "x", "y", "z", "vx", "vy", "vz")

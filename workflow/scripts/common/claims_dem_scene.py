@@ -33,7 +33,8 @@ def _points(table: pd.DataFrame, field=FIELD, expansion="corrected", **keys) -> 
 
 
 def _label(row) -> str:
-    return f"{int(row['D'])}D ν = {row['nu_set']:g} e = {row['e']:g} φ = {row['phi']:g}"
+    core = " (condensed core)" if bool(row.get("condensed", False)) else ""
+    return f"{int(row['D'])}D ν = {row['nu_set']:g} e = {row['e']:g} φ = {row['phi']:g}{core}"
 
 
 def _sign_verdict(x, se, k):
@@ -105,7 +106,8 @@ def rows(table: pd.DataFrame, k: float) -> list[dict]:
     # 3. the excess grows with phi (3D, Fig. 5's nu and e, and 2D, Fig. 3's)
     dem, model, verdicts = [], [], []
     for D, nu, e in ((3, 0.25, 0.85), (2, 0.34, 0.83), (3, 0.34, 0.83)):
-        pts = free[(free["D"] == D) & np.isclose(free["nu_set"], nu) & np.isclose(free["e"], e)]
+        pts = free[(free["D"] == D) & np.isclose(free["nu_set"], nu) & np.isclose(free["e"], e)
+                   & np.isclose(free["r0_ratio"], 2.0)]  # phi = 1's r0 = 4 r_I is another scene
         slope, se = _weighted_slope(pts["phi"], pts["shell_ratio_dem"], pts["shell_ratio_err"])
         if not np.isfinite(slope):
             continue
@@ -117,7 +119,7 @@ def rows(table: pd.DataFrame, k: float) -> list[dict]:
         verdicts.append((label, {"above": "supported", "below": "contradicted",
                                  "within": "not resolved"}[_sign_verdict(slope, se, k)]))
     out.append(dict(id="tau_grows_with_phi", criterion=f"the weighted least-squares slope of the shell ratio against φ "
-                    f"exceeds {k:g} of its SE (below −{k:g}: contradicted)", dem=dem, model=model,
+                    f"(r0 = 2 r_I: φ > 1) exceeds {k:g} of its SE (below −{k:g}: contradicted)", dem=dem, model=model,
                     verdict=_joined(verdicts) or "fewer than three φ yet"))
 
     # 4. towards 1 as e -> 1, and 5. the e = 0.99 sentence (3D, phi = 4, nu = 0.25)
@@ -164,12 +166,16 @@ def rows(table: pd.DataFrame, k: float) -> list[dict]:
         model.append(f"{_label(r)}: αΔT = {_f(r['alpha_dT_model'])} (corrected C), {_f(a_p)} (printed C); "
                      f"C⟨T1 − T2⟩shell/T0 = {_f(r['alpha_dT_shell_model'])}")
         sign = _sign_verdict(r["deficit_dem"], r["deficit_err"], k)
-        amount = _sign_verdict(r["deficit_dem"] - r["alpha_dT_model"], r["deficit_err"], k)
+        centre = _sign_verdict(r["deficit_dem"] - r["alpha_dT_model"], r["deficit_err"], k)
+        shell = _sign_verdict(r["deficit_dem"] - r["alpha_dT_shell_model"], r["deficit_err"], k)
+        word = {"within": "within", "above": "above", "below": "below"}
         verdicts.append((_label(r), {"above": "less dense", "below": "denser", "within": "not resolved"}.get(sign, sign)
-                         + (", by αΔT (corrected C)" if amount == "within" else f", not by αΔT ({amount})")))
-    out.append(dict(id="shell_is_less_dense", criterion=f"the deficit 1 − (ν_shell,1/ν_shell,2)/(the same at e = 1) "
-                    f"above {k:g} SE (less dense); by the model's amount: within {k:g} SE of αΔT", dem=dem,
-                    model=model, verdict=_joined(verdicts) or "no point with its e = 1 null yet"))
+                         + f"; against αΔT at the centre: {word.get(centre, centre)}, against the shell's "
+                           f"C⟨T1 − T2⟩/T0: {word.get(shell, shell)}"))
+    out.append(dict(id="shell_is_less_dense", criterion=f"the deficit 1 − q/q(e = 1), q = ⟨ν_shell/ν(r0)⟩1/⟨ν_shell/ν(r0)⟩2, "
+                    f"above {k:g} SE (less dense); by the model's amount: within {k:g} SE of αΔT (the paper's, at the "
+                    "centre) and of C⟨T1 − T2⟩shell/T0 (the same expansion, of the shell's own temperature excess; "
+                    "corrected C)", dem=dem, model=model, verdict=_joined(verdicts) or "no point with its e = 1 null yet"))
 
     # 7. the model's lambda_F against the one fitted to T2(r)
     dem, model, verdicts = [], [], []
@@ -182,10 +188,15 @@ def rows(table: pd.DataFrame, k: float) -> list[dict]:
             verdicts.append((f"{field} {_label(r)}", {"within": "agrees", "above": "the DEM decays faster",
                                                       "below": "the DEM decays slower"}.get(
                 _sign_verdict(r["lambda_F_fit"] - r["lambda_F_model"], r["lambda_F_fit_err"], k), "one seed")))
-    out.append(dict(id="lambda_F_definition", criterion=f"λ_F fitted to each case-2 profile T2(r), r ≤ r0, with the "
+    out.append(dict(id="lambda_f_definition", criterion=f"λ_F fitted to each case-2 profile T2(r), r ≤ r0, with the "
                     f"model's own form T0 (I(λr)/I(λr0))^p, within {k:g} SE (over seeds) of the model's "
                     "λ_F² = (1 or 3) ξ_F/(2κ0)", dem=dem, model=model, verdict=_joined(verdicts) or "no fit yet"))
     return out
+
+
+def _holds(x, se, k, yes="holds", no="FAILS"):
+    v = _sign_verdict(x, se, k)
+    return yes if v == "within" else (no if v in ("above", "below") else "not testable")
 
 
 def checks(table: pd.DataFrame, k: float) -> list[str]:
@@ -193,17 +204,15 @@ def checks(table: pd.DataFrame, k: float) -> list[str]:
     free = _points(table)
     lines = []
     for _, r in free[free["e"] == 1.0].iterrows():
-        v = _sign_verdict(r["shell_ratio_dem"] - 1, r["shell_ratio_err"], k)
-        w = _sign_verdict(r["T_intruder_over_T_r0"] - 1, r["T_intruder_over_T_r0_err"], k)
+        v = _holds(r["shell_ratio_dem"] - 1, r["shell_ratio_err"], k)
+        w = _holds(r["T_intruder_over_T_r0"] - 1, r["T_intruder_over_T_r0_err"], k, "equipartition holds",
+                   "equipartition FAILS")
         lines.append(f"null e = 1, {_label(r)} ({r['variant']}): shell ratio {_pm(r['shell_ratio_dem'], r['shell_ratio_err'], 4)} "
-                     f"({'holds' if v == 'within' else 'FAILS'}); T_intruder/T_r0 = "
-                     f"{_pm(r['T_intruder_over_T_r0'], r['T_intruder_over_T_r0_err'])} "
-                     f"({'equipartition holds' if w == 'within' else 'equipartition FAILS'})")
+                     f"({v}); T_intruder/T_r0 = {_pm(r['T_intruder_over_T_r0'], r['T_intruder_over_T_r0_err'])} ({w})")
     for _, r in free[(free["phi"] == 1.0) & (free["variant"] == "free")].iterrows():
-        v = _sign_verdict(r["shell_ratio_dem"] - 1, r["shell_ratio_err"], k)
+        v = _holds(r["shell_ratio_dem"] - 1, r["shell_ratio_err"], k)
         lines.append(f"null φ = 1 (a tagged grain, r0 = 4 r_I), {_label(r)}: shell ratio "
-                     f"{_pm(r['shell_ratio_dem'], r['shell_ratio_err'], 4)} ({'holds' if v == 'within' else 'FAILS'}); "
-                     f"the model's {_f(r['shell_ratio_model'], 4)}")
+                     f"{_pm(r['shell_ratio_dem'], r['shell_ratio_err'], 4)} ({v}); the model's {_f(r['shell_ratio_model'], 4)}")
     base = free[(free["D"] == 3) & np.isclose(free["phi"], 4.0) & np.isclose(free["e"], 0.85)
                 & np.isclose(free["nu_set"], 0.25) & (free["variant"] == "free")]
     if len(base):
@@ -215,13 +224,24 @@ def checks(table: pd.DataFrame, k: float) -> list[str]:
                                    ("shell_T_case1", "shell_T_case1_err", "T_shell/T_r0 (case 1)")):
                 z = (r[col] - b[col]) / math.hypot(r[err], b[err])
                 parts.append(f"{name} {_f(r[col], 4)} against {_f(b[col], 4)}: {_f(z, 2)} SE")
-            ok = all(abs((r[c] - b[c]) / math.hypot(r[e], b[e])) <= k
-                     for c, e in (("shell_ratio_dem", "shell_ratio_err"), ("shell_T_case1", "shell_T_case1_err")))
-            lines.append(f"convergence, {r['variant']}: {'; '.join(parts)} ({'converged' if ok else 'NOT within ' + format(k, 'g') + ' SE'})")
-    cold = free[free["T2_centre_model"] < 0.1]
-    for _, r in cold.iterrows():
-        lines.append(f"limit of the scene, {_label(r)}: the model's T2(0)/T0 = {_f(r['T2_centre_model'], 2)}: "
-                     "its interior condenses (a cold dense core), where the kinetic theory's dilute closure fails")
+            zs = [(r[c] - b[c]) / math.hypot(r[e], b[e])
+                  for c, e in (("shell_ratio_dem", "shell_ratio_err"), ("shell_T_case1", "shell_T_case1_err"))]
+            word = ("not testable" if not all(np.isfinite(zs)) else
+                    "converged" if all(abs(z) <= k for z in zs) else f"NOT within {k:g} SE")
+            shared = " (the held intruder shares the default's case 2: its shell ratio's combined SE is overstated)" \
+                if r["variant"] == "held" else ""
+            lines.append(f"convergence, {r['variant']}: {'; '.join(parts)} ({word}){shared}")
+    for _, r in free.iterrows():
+        if bool(r.get("condensed", False)):
+            lines.append(f"limit of the scene, {_label(r)}: the case-2 core has condensed, ν = {_f(r['nu_core_case2'], 3)} "
+                         f"at the centre (freezing: 0.69 in 2D, 0.494 in 3D) and T/T(r0) = {_f(r['T_core_case2'], 2)} "
+                         f"(the model's T2(0)/T0 = {_f(r['T2_centre_model'], 2)}): the kinetic theory's fluid closure fails there")
+    ring = free[np.isfinite(free["nu_r0_ratio_dem"])]
+    if len(ring):
+        lines.append("the ring at r0, case 1 against case 2 (a finite box shares its grains between a cold core and the "
+                     f"bath): ν(r0)1/ν(r0)2 = {_f(ring['nu_r0_ratio_dem'].min(), 3)} to {_f(ring['nu_r0_ratio_dem'].max(), 3)}; "
+                     f"the bath beyond r0 settles at T(r0)/T_set = {_f(free['T_r0_over_T_set'].min(), 2)} to "
+                     f"{_f(free['T_r0_over_T_set'].max(), 2)} (1 at e = 1; below where the core dissipates)")
     return lines
 
 

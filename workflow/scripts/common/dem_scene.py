@@ -2,13 +2,15 @@
 
 A point is (D, phi, e, nu_set, variant). Its case-1 runs (the intruder, free or held) and
 case-2 runs (no intruder; the held variant shares the free point's) give, with standard
-errors from the seeds' spread (case 1 and case 2 are independent runs):
+errors over seeds (the larger of the seeds' spread and the runs' own block errors
+propagated: mean_with_error; case 1 and case 2 are independent runs):
 
 - shell_ratio_dem = <T_shell/T_r0>_1 / <T_shell/T_r0>_2, each run's shell temperature in units
   of its own ring at r0 (the model's T0);
-- deficit_dem = 1 - (nu_shell,1 / nu_shell,2) / (the same at e = 1, same D, phi, nu_set): the
-  shell's packing deficit with the geometry's share (excluded volume, layering at the
-  intruder's surface) removed;
+- deficit_dem = 1 - q / q(e = 1, same D, phi, nu_set), q = <nu_shell/nu_r0>_1 / <nu_shell/nu_r0>_2:
+  the shell's packing deficit, each run's shell in units of its own ring at r0 (in a finite box
+  a cold core takes grains from the ring, so the two cases' nu_r0 differ), with the geometry's
+  share (excluded volume, layering at the intruder's surface) removed by the e = 1 null;
 - T_intruder / T_r0 of the free intruder (1 by equipartition at e = 1).
 
 The model is evaluated at the point's measured scene: nu = the runs' mean nu_r0, T0 = their
@@ -66,8 +68,38 @@ def fit_lambda(profile: pd.DataFrame, r0: float, D: int, field: str):
     return (float(fit.x[0]), float(fit.x[1])) if fit.success else (math.nan, math.nan)
 
 
-def point_table(runs: pd.DataFrame) -> pd.DataFrame:
+#: Packing fractions of the hard-disc and hard-sphere freezing transitions: a case-2 core
+#: denser than this has condensed (a limit of the scene, where the dilute closure fails).
+FREEZING = {2: 0.69, 3: 0.494}
+
+
+def mean_with_error(values, errors) -> tuple[float, float, int]:
+    """Mean over seeds and its standard error: the larger of the seeds' spread (std / sqrt(n))
+    and the runs' own block errors propagated (sqrt(sum err^2) / n). With three seeds the
+    spread has two degrees of freedom and can come out far below what each run's own
+    statistics allow; the larger is the honest one."""
+    mean, spread, n = seed_mean(values)
+    e = np.asarray(errors, float)
+    e = e[np.isfinite(e)]
+    blocks = float(np.sqrt(np.sum(e**2)) / len(e)) if len(e) == n and n else math.nan
+    se = np.nanmax([spread, blocks]) if np.isfinite(spread) or np.isfinite(blocks) else math.nan
+    return mean, float(se), n
+
+
+def _ratio(a, a_se, b, b_se):
+    r = a / b
+    return r, r * math.hypot(a_se / a, b_se / b)
+
+
+def point_table(runs: pd.DataFrame, profiles: pd.DataFrame | None = None) -> pd.DataFrame:
     """One row per point with both cases' runs: the DEM's numbers, seed means and errors."""
+    runs = runs.assign(
+        nu_shell_over_nu_r0=runs["nu_shell"] / runs["nu_r0"],
+        nu_shell_over_nu_r0_err=runs["nu_shell"] / runs["nu_r0"] * np.hypot(runs["nu_shell_err"] / runs["nu_shell"],
+                                                                           runs["nu_r0_err"] / runs["nu_r0"]),
+        T_intruder_over_T_r0=runs["T_intruder_erg"] / runs["T_r0_erg"],
+        T_intruder_over_T_r0_err=runs["T_intruder_erg"] / runs["T_r0_erg"] * np.hypot(
+            runs["T_intruder_err"] / runs["T_intruder_erg"], runs["T_r0_err"] / runs["T_r0_erg"]))
     case1 = runs[runs["intruder"] != "none"]
     rows = []
     for key, one in case1.groupby(list(POINT), sort=True):
@@ -77,27 +109,39 @@ def point_table(runs: pd.DataFrame) -> pd.DataFrame:
                    & (runs["nu_set"] == nu_set) & (runs["variant"] == partner)]
         if two.empty:
             continue
-        r1, r1_se, n1 = seed_mean(one["T_shell_over_T_r0"])
-        r2, r2_se, n2 = seed_mean(two["T_shell_over_T_r0"])
-        v1, v1_se, _ = seed_mean(one["nu_shell"])
-        v2, v2_se, _ = seed_mean(two["nu_shell"])
-        ti, ti_se, _ = seed_mean(one["T_intruder_erg"] / one["T_r0_erg"])
+        r1, r1_se, n1 = mean_with_error(one["T_shell_over_T_r0"], one["T_shell_over_T_r0_err"])
+        r2, r2_se, n2 = mean_with_error(two["T_shell_over_T_r0"], two["T_shell_over_T_r0_err"])
+        v1, v1_se, _ = mean_with_error(one["nu_shell_over_nu_r0"], one["nu_shell_over_nu_r0_err"])
+        v2, v2_se, _ = mean_with_error(two["nu_shell_over_nu_r0"], two["nu_shell_over_nu_r0_err"])
+        ti, ti_se, _ = mean_with_error(one["T_intruder_over_T_r0"], one["T_intruder_over_T_r0_err"])
+        q1, q1_se, _ = mean_with_error(one["nu_r0"], one["nu_r0_err"])
+        q2, q2_se, _ = mean_with_error(two["nu_r0"], two["nu_r0_err"])
         both = pd.concat([one, two])
-        ratio = r1 / r2
-        kept = v1 / v2
-        rows.append({
+        ratio, ratio_err = _ratio(r1, r1_se, r2, r2_se)
+        kept, kept_err = _ratio(v1, v1_se, v2, v2_se)
+        ring, ring_err = _ratio(q1, q1_se, q2, q2_se)
+        row = {
             "D": int(D), "phi": phi, "e": e, "nu_set": nu_set, "variant": variant,
             "intruder": one["intruder"].iloc[0], "seeds_case1": n1, "seeds_case2": n2,
             "shell_T_case1": r1, "shell_T_case1_err": r1_se, "shell_T_case2": r2, "shell_T_case2_err": r2_se,
-            "shell_ratio_dem": ratio, "shell_ratio_err": ratio * math.hypot(r1_se / r1, r2_se / r2),
-            "nu_kept_dem": kept, "nu_kept_err": kept * math.hypot(v1_se / v1, v2_se / v2),
+            "shell_ratio_dem": ratio, "shell_ratio_err": ratio_err,
+            "nu_kept_dem": kept, "nu_kept_err": kept_err, "nu_r0_ratio_dem": ring, "nu_r0_ratio_err": ring_err,
             "T_intruder_over_T_r0": ti, "T_intruder_over_T_r0_err": ti_se,
             "nu_r0_dem": float(both["nu_r0"].mean()), "T_r0_dem": float(both["T_r0_erg"].mean()),
-            "nu_shell_case1": v1, "nu_shell_case2": v2,
+            "T_r0_over_T_set": float((both["T_r0_erg"] / both["T_set_erg"]).mean()),
+            "nu_shell_case1": float(one["nu_shell"].mean()), "nu_shell_case2": float(two["nu_shell"].mean()),
             "n_grains": float(one["n_grains"].mean()), "r0_cm": float(one["r0_cm"].iloc[0]),
             "r_I_cm": float(one["r_I_cm"].iloc[0]), "r_F": float(one["r_F"].iloc[0]), "rho": float(one["rho"].iloc[0]),
             "drift_sigma_max": float(np.abs(both["drift_sigma"]).max()),
-        })
+        }
+        # the case-2 core: the innermost profile bin, seeds' mean (a cold dense core has condensed)
+        if profiles is not None:
+            core = profiles[profiles["run"].isin(two["run"])].sort_values("r_cm").groupby("run").head(1)
+            core = core.merge(two[["run", "T_r0_erg"]], on="run")
+            row["nu_core_case2"] = float(core["nu"].mean()) if len(core) else math.nan
+            row["T_core_case2"] = float((core["T_erg"] / core["T_r0_erg"]).mean()) if len(core) else math.nan
+            row["condensed"] = bool(row["nu_core_case2"] > FREEZING[int(D)])
+        rows.append(row)
     table = pd.DataFrame(rows)
     if table.empty:
         return table
@@ -110,10 +154,9 @@ def point_table(runs: pd.DataFrame) -> pd.DataFrame:
             deficit.append(math.nan)
             deficit_err.append(math.nan)
             continue
-        q = row["nu_kept_dem"] / ref["nu_kept_dem"].iloc[0]
+        q, q_err = _ratio(row["nu_kept_dem"], row["nu_kept_err"], ref["nu_kept_dem"].iloc[0], ref["nu_kept_err"].iloc[0])
         deficit.append(1.0 - q)
-        deficit_err.append(q * math.hypot(row["nu_kept_err"] / row["nu_kept_dem"],
-                                          ref["nu_kept_err"].iloc[0] / ref["nu_kept_dem"].iloc[0]))
+        deficit_err.append(q_err)
     table["deficit_dem"] = deficit
     table["deficit_err"] = deficit_err
     return table
@@ -134,7 +177,7 @@ def _shell_ratio(scene: Scene, field: str) -> float:
 
 def evaluate(runs: pd.DataFrame, profiles: pd.DataFrame) -> pd.DataFrame:
     """The point table with the model at each point, one row per (point, field, expansion)."""
-    points = point_table(runs)
+    points = point_table(runs, profiles)
     out = []
     for _, row in points.iterrows():
         scene = _scene(row)
