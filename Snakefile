@@ -61,6 +61,7 @@ if "dem" in config:
 # runs LAMMPS and publishes into data/dem/scene/; `all` only draws the committed data there.
 if "dem_scene" in config:
 
+    include: "workflow/rules/dem_scene_common.smk"
     include: "workflow/rules/dem_scene.smk"
 
     OTHER += ["dem_scene"]

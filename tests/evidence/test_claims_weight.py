@@ -111,7 +111,7 @@ def test_the_section_has_its_heading_and_four_numbered_rows_with_the_papers_word
     import yaml
 
     quotes = {f["id"]: f for f in yaml.safe_load((root / "data" / "paper_claims.yaml").read_text())["facts"]}
-    lines = cw.section(weight, obs_rows(), BLOCK, quotes, ec.fmt, ec.cell)
+    lines = cw.section({"weight": weight, "observation_threshold": obs_rows()}, BLOCK, quotes)
     assert cw.HEADING in lines
     rows = [line for line in lines if line.startswith("| ") and line.split("|")[1].strip().isdigit()]
     assert len(rows) == 4 and all("**" in row and row.endswith("| weight |") for row in rows)

@@ -112,16 +112,21 @@ def test_claims_table_has_every_claim_with_a_verdict(figures, root):
         pytest.skip("claims.md not built")
     text = path.read_text()
     facts = yaml.safe_load((root / "data" / "paper_claims.yaml").read_text())["facts"]
-    text, _, weight = text.partition("\n## With the intruder's weight\n")
-    main, _, dem = text.partition("\n## Against the DEM\n")
+    # the document's sections by heading; the paper's own claims come before the first one
+    parts = text.split("\n## ")
+    main, sections = parts[0], {p.split("\n", 1)[0]: p for p in parts[1:]}
+    weight = sections.get("With the intruder's weight", "")
+    dem = sections.get("Against the DEM", "")
+    scene = sections.get("The paper's scene in the DEM", "")
 
     def numbered(part):
         return [line for line in part.splitlines() if line.startswith("| ") and line.split("|")[1].strip().isdigit()]
 
-    rows = numbered(main) + numbered(dem) + numbered(weight)
+    rows = numbered(main) + numbered(dem) + numbered(weight) + numbered(scene)
     assert len(numbered(main)) >= 8 and len(numbered(weight)) >= 3 and all("**" in row for row in rows)
     config = yaml.safe_load((root / "config" / "config.yaml").read_text())
     assert len(numbered(dem)) == (5 if "dem_validation" in config else 0)
+    assert len(numbered(scene)) >= (6 if "dem_scene" in config else 0)
     # every claim of data/paper_claims.yaml is the words of a row, and every row's words are a claim
     words = [row.split("|")[2] for row in rows]
     for fact in facts:

@@ -110,8 +110,8 @@ def test_rounding_noise_of_another_cpu_on_every_figure_is_within_tolerance(tmp_p
     assert not failed, failed
     # and the report still shows every difference, with its size
     for name, check in checks.items():
-        if name == "claims":  # text: identical by construction here (docs/figure-checks.md)
-            assert check.status == fd.IDENTICAL
+        if set(check.files) <= {".md"}:  # text only (claims, the docs' tables): identical by construction here
+            assert check.status == fd.IDENTICAL, name
             continue
         assert check.status == fd.WITHIN_TOLERANCE, name
         assert check.files[".png"].rms > 0 and check.files[".pdf"].status == fd.CHANGED, name
