@@ -88,10 +88,19 @@ def test_every_measurement_carries_a_positive_error_and_a_profile(runs):
 
 def test_the_shell_has_reached_its_steady_state_when_the_measurement_starts(runs):
     """The two halves of each run's measurement agree (T_shell / T_r0, in their combined errors);
-    with ~100 runs a few beyond 2 SE are chance, beyond 4 SE would be a drift."""
+    with ~150 runs a few beyond 2 SE are chance, beyond 4 SE is a drift. A core that condenses
+    (a limit of the scene, flagged in the claims table) need not settle within the run: a run
+    that drifts must belong to such a point."""
+    table = point_table(runs, pd.read_csv(DATA / "profiles.csv"))
+    condensed = table[table["condensed"]]
+    in_condensed = np.zeros(len(runs), bool)
+    for _, p in condensed.iterrows():
+        in_condensed |= ((runs["D"] == p["D"]) & (runs["phi"] == p["phi"]) & (runs["e"] == p["e"])
+                         & (runs["nu_set"] == p["nu_set"])).to_numpy()
     z = runs["drift_sigma"].to_numpy(float)
-    assert np.all(np.abs(z) < 4), runs.loc[np.abs(z) >= 4, "run"].tolist()
-    assert np.mean(np.abs(z) > 2) < 0.15
+    drifting = np.abs(z) >= 4
+    assert not np.any(drifting & ~in_condensed), runs.loc[drifting & ~in_condensed, "run"].tolist()
+    assert np.mean(np.abs(z[~in_condensed]) > 2) < 0.15
 
 
 def test_elastic_grains_give_one_temperature_everywhere(runs, points):

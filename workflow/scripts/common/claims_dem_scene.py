@@ -233,7 +233,7 @@ def checks(table: pd.DataFrame, k: float) -> list[str]:
             lines.append(f"convergence, {r['variant']}: {'; '.join(parts)} ({word}){shared}")
     for _, r in free.iterrows():
         if bool(r.get("condensed", False)):
-            lines.append(f"limit of the scene, {_label(r)}: the case-2 core has condensed, ν = {_f(r['nu_core_case2'], 3)} "
+            lines.append(f"limit of the scene, {_label(r)} ({r['variant']}): the case-2 core has condensed, ν = {_f(r['nu_core_case2'], 3)} "
                          f"at the centre (freezing: 0.69 in 2D, 0.494 in 3D) and T/T(r0) = {_f(r['T_core_case2'], 2)} "
                          f"(the model's T2(0)/T0 = {_f(r['T2_centre_model'], 2)}): the kinetic theory's fluid closure fails there")
     ring = free[np.isfinite(free["nu_r0_ratio_dem"])]
