@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from scipy import stats
 
 from brazilnut.dem import gas_input
 from brazilnut.dem.gas import GasBox
@@ -105,15 +106,21 @@ def test_the_shell_has_reached_its_steady_state_when_the_measurement_starts(runs
 
 def test_elastic_grains_give_one_temperature_everywhere(runs, points):
     """e = 1: the shell ratio is 1 within its errors at every elastic point, and every run's
-    T(r) / T(r0) inside r0 is 1 bin by bin (4 SE: a profile has ~20 bins)."""
+    T(r) / T(r0) inside r0 is 1 bin by bin. A bin's error comes from 10 blocks, so its
+    deviation in SE follows Student's t with 9 degrees of freedom, over some 600 bins: no more
+    bins beyond 3 SE than twice what that predicts, and none beyond the 1 % family-wise quantile
+    (a temperature that is not T0 puts most bins of a profile beyond 3 SE)."""
     elastic = points[points["e"] == 1.0]
     assert len(elastic) >= 2
     for _, p in elastic.iterrows():
         assert abs(p["shell_ratio_dem"] - 1) <= K * p["shell_ratio_err"], p.to_dict()
     profiles = pd.read_csv(DATA / "profiles.csv").merge(runs[["run", "e", "T_r0_erg", "T_r0_err", "r0_cm"]], on="run")
     inside = profiles[(profiles["e"] == 1.0) & (profiles["r_hi_cm"] <= profiles["r0_cm"] + 1e-9)]
-    z = (inside["T_erg"] - inside["T_r0_erg"]) / np.hypot(inside["T_err"], inside["T_r0_err"])
-    assert np.all(np.abs(z) < 4), inside.loc[np.abs(z) >= 4, ["run", "r_cm"]].to_dict("records")
+    z = ((inside["T_erg"] - inside["T_r0_erg"]) / np.hypot(inside["T_err"], inside["T_r0_err"])).abs()
+    dof = int(CONFIG["analysis"]["blocks"]) - 1
+    assert (z > 3).sum() <= 2 * 2 * stats.t.sf(3, dof) * len(z), inside.loc[z > 3, ["run", "r_cm"]].to_dict("records")
+    worst = stats.t.isf(0.01 / 2 / len(z), dof)
+    assert np.all(z < worst), inside.loc[z >= worst, ["run", "r_cm"]].to_dict("records")
 
 
 def test_a_free_intruder_among_elastic_grains_has_their_temperature(points):
