@@ -13,7 +13,7 @@ BIN := $(VENV)/bin
 # Newer than the lock and pyproject.toml while .venv is up to date: nothing to reinstall.
 STAMP := $(VENV)/.installed
 
-.PHONY: all test lock dem dem-scene dem-cooling check-figures update-figures
+.PHONY: all test lock dem dem-scene dem-cooling dem-drag dem-gravity check-figures update-figures
 all: $(STAMP)
 	$(BIN)/snakemake --cores all
 
@@ -32,6 +32,19 @@ dem-scene: $(STAMP)
 # data/dem/cooling/ lacks, one at a time, and publishes them there.
 dem-cooling: $(STAMP)
 	$(BIN)/snakemake --cores 1 --keep-going dem_cooling
+
+# The drag on the intruder in the DEM (LAMMPS, about two core-hours on one core): stage by stage,
+# each published into data/dem/drag/ when done; reruns only the runs it lacks (resumes).
+dem-drag: $(STAMP)
+	for stage in 1 2 3; do \
+	  $(BIN)/snakemake --cores 1 --keep-going results/dem_drag/published_stage$$stage || exit 1; done
+
+# The bed under gravity in the DEM (LAMMPS, hours on one core): stage by stage, each published
+# into data/dem/gravity/ when done; reruns only the runs it lacks (resumes where it stopped).
+GRAVITY_STAGES ?= 1 2 3 4 5
+dem-gravity: $(STAMP)
+	for stage in $(GRAVITY_STAGES); do \
+	  $(BIN)/snakemake --cores 1 --keep-going results/dem_gravity/published_stage$$stage || exit 1; done
 
 test: $(STAMP)
 	$(BIN)/python -m pytest tests -q

@@ -87,6 +87,37 @@ if "dem_cooling" in config:
 
     EXTRA += ["figures/cooling.csv", "figures/cooling.md"]
 
+# The drag on the intruder in the DEM, enabled by its block `dem_drag:` (boxes of the scene: it needs
+# the block dem_scene: too). `make dem-drag` runs LAMMPS and publishes into data/dem/drag/; `all`
+# only draws the committed data there.
+if "dem_drag" in config:
+    if "dem_scene" not in config:
+        print("Config error: dem_drag needs the block dem_scene: as well (its boxes are the scene's).", file=sys.stderr)
+        sys.exit(1)
+
+    include: "workflow/rules/dem_drag_common.smk"
+    include: "workflow/rules/dem_drag.smk"
+
+    OTHER += ["dem_drag"]
+    EXTRA += ["figures/dem_drag_points.md", "figures/dem_drag_cost.md"]
+# The bed under gravity in the DEM, enabled by its block `dem_gravity:`. `snakemake dem_gravity`
+# runs LAMMPS and publishes into data/dem/gravity/; `all` only tabulates what is committed there.
+if "dem_gravity" in config:
+
+    include: "workflow/rules/dem_gravity_common.smk"
+    include: "workflow/rules/dem_gravity.smk"
+
+    if Path("data/dem/gravity/runs.csv").exists():
+        EXTRA += [f"figures/dem_gravity_{table}.md" for table in ("cost", "measured", "measured_sstar", "releases",
+                                                                   "friction", "convergence")]
+        EXTRA += ["figures/dem_gravity_measured.csv", "figures/dem_gravity_measured_sstar.csv",
+                  "figures/dem_gravity_convergence.csv"]
+        # the models of the intruder under gravity against it (docs/dem-gravity.md, "What the run shows")
+        include: "workflow/rules/gravity_models.smk"
+
+        EXTRA += ["figures/dem_gravity.png", "figures/dem_gravity.pdf", "figures/dem_gravity.csv",
+                  "figures/dem_gravity_sstar.csv", "figures/dem_gravity_points.md", "figures/dem_gravity_sstar.md"]
+
 # The model against the DEM: needs the DEM's committed data and the claims table.
 if "dem_validation" in config:
     if "dem" not in config or "evidence" not in config:

@@ -262,7 +262,7 @@ methods:
       # reaches 1 (lambda_I = lambda_F, Delta T changes sign) at phi ~ 2380 for N = 1e6
       phi: {start: 1.1, stop: 2000.0, num: 8}
   ladder_stability:        # the ladder's numerical levels (brazilnut.ladder.solver_status) on a
-    scene:                 #   (phi, e, nu) grid over the issue's ranges, both D; the grid's
+    scene:                 #   (phi, e, nu) grid over the scene's ranges, both D; the grid's
       D: [2, 3]            #   values replace e, nu and phi here; ring boundary, free intruder
       e: 0.85
       nu: 0.25
@@ -452,3 +452,165 @@ dem_cooling:
     2d_nu0.34: {D: 2, nu: 0.34, e: [0.5, 0.85, 0.95, 0.99], kn: [1.0e+7, 1.0e+8]}
     3d_elastic: {D: 3, nu: 0.25, e: [1.0], sim_time_s: 0.05}   # the null: no cooling, zeta = 0
     2d_elastic: {D: 2, nu: 0.34, e: [1.0], sim_time_s: 0.05}   #   (longer than the e = 0.95 runs, shorter than most e = 0.99 ones)
+
+# The drag on the intruder in the DEM (workflow/rules/dem_drag.smk, docs/dem-drag.md): the paper's
+# scene (the dem_scene: block's box and defaults) with a constant force F along +x on the free
+# intruder (LAMMPS's fix addforce) and a dense series of its velocity; zeta = F / U, and at F = 0
+# the Einstein estimate T_I / D_I. `make dem-drag` runs what data/dem/drag/ lacks, stage by stage.
+dem_drag:
+  engine:
+    ranks: 1               # MPI ranks per run (one job at a time on one core: --cores 1)
+  defaults:                # over dem_scene's defaults (T_set, kn, the bath, margin and dt are the scene's)
+    melt_s: 0.05           # s of elastic melt (whole frames: 0.06 s); the force starts at its end
+    measured_from_s: 0.16  # s since the first step: U is steady 0.1 s after the force starts (relaxation.csv)
+    frame_every_s: 0.02    # s between frames, for the shell next to the intruder only (nu_near, T_near)
+    series_every_s: 1.0e-4 # s between samples of the intruder's velocity: m_I / zeta is 2 to 20 ms
+  seed: 1                  # the i-th force of a point runs with seed + i
+  analysis:
+    blocks: 10             # contiguous blocks for the means' errors (the larger of theirs and the
+                           #   autocorrelation's, src/brazilnut/dem/drag.py)
+    cutoff_factor: 10.0    # the velocity autocorrelation integrated to 10 of its own correlation times
+    window_s: 0.05         # U in windows of this length from the force's start (relaxation.csv)
+    se_criterion: 2.0      # the claims' tolerance, in combined standard errors
+  points:                  # name: D, phi, nu, e, r0_ratio, forces [dyn] (0 is the null and the Einstein
+                           #   run), sim_time_s after the melt (a list: one per force), stage; forces
+                           #   for U ~ 0.05, 0.1 (and 0.15) of the thermal speed, 94 cm/s, at the
+                           #   drag a 1 s trial measured; one run's relative SE of U is sqrt(2 m_F /
+                           #   (zeta t)) / (U / v_th): ~8 % a point here (figures/dem_drag_cost.md)
+    3d_phi2: {D: 3, phi: 2.0, nu: 0.25, e: 1.0, r0_ratio: 2.0, forces: [0.0, 220.0, 440.0], sim_time_s: 4.1, stage: 1}
+    3d_phi3: {D: 3, phi: 3.0, nu: 0.25, e: 1.0, r0_ratio: 2.0, forces: [0.0, 380.0, 760.0], sim_time_s: 2.4, stage: 3}
+    3d_phi4: {D: 3, phi: 4.0, nu: 0.25, e: 1.0, r0_ratio: 2.0, forces: [0.0, 560.0, 1130.0, 1700.0], sim_time_s: 2.6, stage: 1}
+    3d_phi6: {D: 3, phi: 6.0, nu: 0.25, e: 1.0, r0_ratio: 2.0, forces: [0.0, 1010.0, 2020.0], sim_time_s: 1.6, stage: 1}
+    3d_phi8: {D: 3, phi: 8.0, nu: 0.25, e: 1.0, r0_ratio: 2.0, forces: [0.0, 1600.0, 3200.0], sim_time_s: 1.1, stage: 1}
+    2d_phi2: {D: 2, phi: 2.0, nu: 0.34, e: 1.0, r0_ratio: 2.0, forces: [0.0, 120.0, 240.0], sim_time_s: 8.1, stage: 1}
+    2d_phi4: {D: 2, phi: 4.0, nu: 0.34, e: 1.0, r0_ratio: 2.0, forces: [0.0, 100.0, 200.0], sim_time_s: 8.1, stage: 1}
+    2d_phi8: {D: 2, phi: 8.0, nu: 0.34, e: 1.0, r0_ratio: 2.0, forces: [0.0, 190.0, 380.0], sim_time_s: 5.1, stage: 1}
+    2d_phi2_e0.83: {D: 2, phi: 2.0, nu: 0.34, e: 0.83, r0_ratio: 2.0, forces: [0.0, 120.0, 240.0], sim_time_s: 8.1, stage: 1}
+    2d_phi4_e0.83: {D: 2, phi: 4.0, nu: 0.34, e: 0.83, r0_ratio: 2.0, forces: [0.0, 100.0, 200.0], sim_time_s: 8.1, stage: 1}
+    2d_phi8_e0.83: {D: 2, phi: 8.0, nu: 0.34, e: 0.83, r0_ratio: 2.0, forces: [0.0, 190.0, 380.0, 95.0], sim_time_s: [5.1, 5.1, 5.1, 10.1], stage: 1}  # its shell is cold (T ~ 25 erg): 380 dyn is 0.2 of its thermal speed
+    # the bath's share: r0 = 4 r_I and 6 r_I at phi = 4 (U ~ 0.1 and 0.15 v_th: the big boxes'
+    # SE bought by the larger force, linear at r0 = 2 r_I up to 0.15), then r0 = 4 r_I at phi = 2
+    3d_phi4_r4: {D: 3, phi: 4.0, nu: 0.25, e: 1.0, r0_ratio: 4.0, forces: [0.0, 950.0, 1420.0], sim_time_s: [0.6, 1.6, 1.6], stage: 2}
+    3d_phi4_r6: {D: 3, phi: 4.0, nu: 0.25, e: 1.0, r0_ratio: 6.0, forces: [1300.0], sim_time_s: 1.4, stage: 2}
+    3d_nu0.1: {D: 3, phi: 4.0, nu: 0.1, e: 1.0, r0_ratio: 2.0, forces: [0.0, 210.0, 420.0], sim_time_s: 2.6, stage: 3}
+    3d_nu0.34: {D: 3, phi: 4.0, nu: 0.34, e: 1.0, r0_ratio: 2.0, forces: [0.0, 1080.0, 2160.0], sim_time_s: 1.6, stage: 3}
+    3d_e0.85_phi2: {D: 3, phi: 2.0, nu: 0.25, e: 0.85, r0_ratio: 2.0, forces: [0.0, 210.0, 420.0], sim_time_s: 3.1, stage: 3}
+    3d_e0.85_phi4: {D: 3, phi: 4.0, nu: 0.25, e: 0.85, r0_ratio: 2.0, forces: [0.0, 530.0, 1060.0], sim_time_s: 1.6, stage: 3}
+    3d_phi2_r4: {D: 3, phi: 2.0, nu: 0.25, e: 1.0, r0_ratio: 4.0, forces: [0.0, 190.0, 380.0], sim_time_s: 2.0, stage: 3}
+
+# The bed under gravity in the DEM (workflow/rules/dem_gravity.smk, docs/dem-gravity.md): grains
+# over a floor under gravity, periodic sideways, one intruder of size ratio phi and density ratio s,
+# driven by a Langevin bath on the grains (bath) or a vibrated floor (vibrated). `make dem-gravity`
+# runs what data/dem/gravity/ lacks, stage by stage, and publishes it there; `all` only tabulates it.
+dem_gravity:
+  engine:
+    ranks: 1               # MPI ranks per run (the sweep runs one job at a time on one core)
+  defaults:                # every key of a bed (src/brazilnut/dem/gravity.py, GravityBed)
+    n_grains: 300          # 2D: the bath's bed then spans nu ~ 0.38 at the floor to 0.1 at ~18 d
+                           #   (its grain-weighted bulk nu ~ 0.21, inside the fluid range 0.1-0.35)
+    width_d: 40.0          # grain diameters, periodic (a variant doubles it, with twice the grains)
+    ceiling_d: 100.0       # the gas there is ~0.2 % of its largest packing (runs.csv: ceiling_nu_ratio)
+    r_F: 0.05              # cm (d = 0.1 cm)
+    rho: 2.7               # g/cm^3
+    g: 981.0               # cm/s^2
+    kn: 5.0e+5             # dyn/cm: two grains meeting at the bath's thermal speed overlap ~1.2 % of d
+    dt_fraction: 0.05      # dt = 0.05 binary contact times (a variant halves it)
+    T_bath_erg: 3.0        # erg: the bulk settles at ~1.3 erg, T/(m_F g) ~ 9 d (bath drive)
+    bath_damp_s: 0.05      # s: ~10 collision times of the bulk (runs.csv: bath_damp_over_collision_time)
+    Gamma: 40.0            # the vibrated floor (drives: vibrated overrides; the scan varies both)
+    f_hz: 80.0
+    warmup_s: 1.0          # s before the measured part (the bed relaxes in ~0.3 s; trajectories show it)
+    sim_time_s: 9.0        # s in all: 8 s measured
+    frame_every_s: 0.005   # s between frames of the trajectory and of the gas
+    chunk_s: 0.5           # s: the gas's sums and LAMMPS's force histograms per chunk
+    force_every: 4         # steps between samples of the grains' contact force on the intruder
+    hold_d: null           # null: the intruder starts just clear of the floor's reach
+    releases: 20
+    release_s: 0.6
+    return_s: 0.1
+    rest_s: 0.2
+    push_g: 0.05
+  drives:                  # keys per drive over the defaults
+    bath: {}
+    vibrated: {Gamma: 40.0, f_hz: 80.0}   # the scan's best state: fluid, not condensed, bulk nu nearest the bath's
+  seeds: [1]
+  close_seeds: [1, 2, 3]   # where the verdict is close: the s nearest s*, and s = 1 where its first seed's z_rel
+                           #   was within 5 SE of 0 (phi = 1; at phi >= 2 it was beyond 6 SE, or floor-driven)
+  analysis:
+    se_criterion: 2.0      # verdicts within 2 combined standard errors
+    force_margin_d: 1.0    # the intruder's force balance is judged above the floor's reach + r_I + 1 d
+    release_window: [0.2, 0.7]  # u_s over the part of the mean z(t) covering 20 % to 70 % of the way to <z_I>
+  scan:                    # the vibrated drive's short scan: a grain-sized intruder at each (Gamma, f)
+    at: {D: 2, phi: 1.0, s: 1.0, e: 0.85}
+    keys: {sim_time_s: 5.0}
+    states:
+      - {Gamma: 20.0, f_hz: 30.0}
+      - {Gamma: 20.0, f_hz: 50.0}
+      - {Gamma: 20.0, f_hz: 80.0}
+      - {Gamma: 40.0, f_hz: 30.0}
+      - {Gamma: 40.0, f_hz: 50.0}
+      - {Gamma: 40.0, f_hz: 80.0}
+    stage: 1
+  points:                  # each: D, drive, e, s (phi -> the s values), close (phi -> the s run with close_seeds)
+    2d_bath_elastic:       # the equilibrium null: e = 1 with the bath (a grain, and a phi = 4 intruder light and heavy);
+      {D: 2, drive: bath, e: 1.0, s: {1: [1.0], 4: [0.038, 1.0]}, close: {1: [1.0]}, stage: 1,
+       keys: {ceiling_d: 150.0}}  # the elastic gas at T_bath is twice as tall: the ceiling higher
+    2d_grain:              # a phi = 1, s = 1 intruder: a grain the bath does not heat (the baseline)
+      {D: 2, drive: bath, e: 0.85, s: {1: [1.0]}, close: {1: [1.0]}, stage: 1}
+    2d_grain_vibrated:     # a phi = 1, s = 1 intruder: a grain in every respect
+      {D: 2, drive: vibrated, e: 0.85, s: {1: [1.0]}, close: {1: [1.0]}, stage: 1}
+    2d_bath:               # Fig. 5's e; s = 1 and four values bracketing s* (short trials placed s* near the middle)
+      D: 2
+      drive: bath
+      e: 0.85
+      s: {1: [0.55, 0.75, 1.0, 1.25, 1.7], 2: [0.09, 0.13, 0.2, 0.3, 1.0], 3: [0.032, 0.046, 0.07, 0.1, 1.0],
+          4: [0.018, 0.026, 0.038, 0.055, 1.0], 6: [0.012, 0.018, 0.027, 0.04, 1.0]}
+      close: {1: [1.0, 0.75], 2: [0.2], 3: [0.07], 4: [0.038], 6: [0.027]}  # s = 1 at phi >= 2: one seed resolved it
+      stage: 2
+      close_stage: 3       # the close points' seeds 2 and 3
+    2d_vibrated:
+      D: 2
+      drive: vibrated
+      e: 0.85
+      s: {1: [0.4, 0.7, 1.0, 1.4, 2.0], 2: [0.08, 0.12, 0.17, 0.25, 1.0], 3: [0.045, 0.065, 0.09, 0.13, 1.0],
+          4: [0.06, 0.09, 0.13, 0.19, 1.0], 6: [0.04, 0.06, 0.09, 0.14, 1.0]}
+      close: {1: [1.0, 1.4], 2: [0.17], 3: [0.09], 4: [0.13], 6: [0.09]}
+      stage: 2
+      close_stage: 3
+    2d_bath_e0.95:         # less dissipation at two phi: s = 1 and the two s nearest s*
+      {D: 2, drive: bath, e: 0.95, s: {2: [0.13, 0.2, 1.0], 4: [0.026, 0.038, 1.0]}, stage: 4}
+    2d_vibrated_e0.95:
+      {D: 2, drive: vibrated, e: 0.95, s: {2: [0.12, 0.17, 1.0], 4: [0.09, 0.13, 1.0]}, stage: 4}
+    3d_bath:               # 3D: a column 16 d wide (two phi = 4 intruders), 2500 grains; s = 1 and one light s
+      {D: 3, drive: bath, e: 0.85, s: {2: [0.2, 1.0], 4: [0.1, 1.0]}, stage: 5,
+       keys: {n_grains: 2500, width_d: 16.0, sim_time_s: 6.0}}
+    3d_vibrated:           # the 2D scan's state (no 3D scan: its flags say whether it holds)
+      {D: 3, drive: vibrated, e: 0.85, s: {2: [0.2, 1.0], 4: [0.1, 1.0]}, stage: 5,
+       keys: {n_grains: 2500, width_d: 16.0, sim_time_s: 6.0}}
+  releases:                # each phi: s = 1 held high (it falls), the lightest s held just clear of the floor (it rises)
+    2d_bath_heavy:
+      {D: 2, drive: bath, e: 0.85, stage: 3, keys: {release_s: 0.5},
+       at: {1: [{s: 1.0, hold_d: 25.0}], 2: [{s: 1.0, hold_d: 25.0}], 3: [{s: 1.0, hold_d: 25.0}],
+            4: [{s: 1.0, hold_d: 25.0}], 6: [{s: 1.0, hold_d: 25.0}]}}
+    2d_vibrated_heavy:
+      {D: 2, drive: vibrated, e: 0.85, stage: 3, keys: {release_s: 0.5},
+       at: {1: [{s: 1.0, hold_d: 25.0}], 2: [{s: 1.0, hold_d: 25.0}], 3: [{s: 1.0, hold_d: 25.0}],
+            4: [{s: 1.0, hold_d: 25.0}], 6: [{s: 1.0, hold_d: 25.0}]}}
+    2d_bath_light:
+      {D: 2, drive: bath, e: 0.85, stage: 4, keys: {release_s: 0.8},
+       at: {1: [{s: 0.55}], 2: [{s: 0.09}], 3: [{s: 0.032}], 4: [{s: 0.018}], 6: [{s: 0.012}]}}
+    2d_vibrated_light:
+      {D: 2, drive: vibrated, e: 0.85, stage: 4, keys: {release_s: 0.8},
+       at: {1: [{s: 0.4}], 2: [{s: 0.08}], 3: [{s: 0.045}], 4: [{s: 0.06}], 6: [{s: 0.04}]}}
+  friction:                # the intruder held at each height (its centre, in d), pushed sideways by 0.05 m_I g
+    2d_bath: {D: 2, drive: bath, e: 0.85, phi: 4.0, s: 1.0, heights_d: [5.0, 12.0, 20.0], keys: {sim_time_s: 6.0}, stage: 4}
+    2d_vibrated: {D: 2, drive: vibrated, e: 0.85, phi: 4.0, s: 1.0, heights_d: [5.0, 12.0, 20.0], keys: {sim_time_s: 6.0},
+                  stage: 4}
+  variants:                # the convergence study, each changing one key at one point (an intruder off the floor)
+    bath_kn10: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, kn: 5.0e+6, stage: 4}
+    bath_dt_half: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, dt_fraction: 0.025, stage: 4}
+    bath_wide: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, width_d: 80.0, n_grains: 600, stage: 4}
+    bath_slow: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, bath_damp_s: 0.1, stage: 4}
+    vibrated_kn10: {at: {D: 2, drive: vibrated, phi: 3.0, s: 0.13, e: 0.85}, kn: 5.0e+6, stage: 4}
+    vibrated_dt_half: {at: {D: 2, drive: vibrated, phi: 3.0, s: 0.13, e: 0.85}, dt_fraction: 0.025, stage: 4}
+    vibrated_wide: {at: {D: 2, drive: vibrated, phi: 3.0, s: 0.13, e: 0.85}, width_d: 80.0, n_grains: 600, stage: 4}

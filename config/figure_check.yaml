@@ -236,6 +236,20 @@ dem_scene:
       rtol: 1.0e-9
       why: the standard error over seeds of the fits above (a spread of about 1e-2 relative), good to 1e-11 / 1e-2.
 
+dem_drag:
+  columns:
+    linearity_sigma:
+      scale: 1.0
+      why: >
+        (zeta at the largest force - zeta at the smallest) / their combined SE, a difference of two
+        drags that agree where the drag is linear: rounding of the drags (1e-16 relative) is absolute
+        on it, 1e-16 zeta / SE ~ 1e-15; 1e-12 absolute (scale 1, in SE) is a thousand times that.
+    check_sigma:
+      scale: 1.0
+      why: >
+        the r0 = 6 r_I point measured minus the r0 -> inf fit's prediction, in their combined SE: a
+        difference of nearly equal numbers (the reason as for linearity_sigma).
+
 cooling:
   numbers:
     rtol: 1.0e-8
@@ -299,3 +313,64 @@ model_ladder_balance:
       kernels differ between CPUs): profiles moved by 4e-16 relative moved the chi^2 by up to
       2.5e-10 and the errors by 1.3e-10 relative; 1e-8 is forty times that and far below the
       measurements' own errors (percent).
+
+dem_gravity:
+  numbers:
+    rtol: 1.0e-8
+    why: >
+      the models at the DEM's measured gas (common/confront/gravity.py): the hydrostatic models'
+      z_rel integrates exp over the gas's bins, the vibrated drive's T_I/T is a brentq root to
+      1e-14, and the enskog force differentiates chi_IF by a central difference of step 1e-6 nu,
+      which turns rounding of 1e-16 into 1e-10 relative; 1e-8 is a hundred times that and a million
+      times below the DEM's errors the numbers are judged against (1e-2 relative and more). The
+      DEM's own columns are copied from figures/dem_gravity_measured.csv bit for bit.
+  columns:
+    z_rel_d_archimedes:
+      scale: 100.0
+      why: >
+        <z_I> - <z_F> of the model in grain diameters, a difference of two heights of ~10-50 d that
+        can cross zero: its rounding is absolute on the heights' scale (100 d, the ceiling's), so the
+        floor is 1e-8 x 100 = 1e-6 d, a hundred thousand times below the DEM's smallest SE (0.14 d).
+    z_rel_d_nonequipartition:
+      scale: 100.0
+      why: as z_rel_d_archimedes.
+    z_rel_d_enskog:
+      scale: 100.0
+      why: as z_rel_d_archimedes.
+    excess:
+      scale: 1.0
+      why: >
+        the measured share of the weight the gas carries less Archimedes' share (each ~1), a
+        difference that crosses zero: absolute on the scale 1.
+    excess_enskog:
+      scale: 1.0
+      why: as excess, less the enskog model's share.
+    thermal_corrected:
+      scale: 1.0
+      why: >
+        (a + nu)/s - nu/s, the corrected C's thermal term as a difference of two force ratios of
+        order 1: absolute on the scale 1.
+    u_s_weight:
+      scale: 1.0
+      why: >
+        a model's mean velocity over the release window [cm/s], a net force over a friction that
+        can cross zero between the window's heights: absolute on the velocities' scale (1 cm/s).
+    u_s_archimedes:
+      scale: 1.0
+      why: as u_s_weight.
+    u_s_nonequipartition:
+      scale: 1.0
+      why: as u_s_weight.
+    u_s_enskog:
+      scale: 1.0
+      why: as u_s_weight.
+
+dem_gravity_sstar:
+  numbers:
+    rtol: 1.0e-8
+    why: >
+      each model's s* in the DEM's measured gas: the root in s of its z_rel by brentq to 1e-10
+      relative (common/confront/gravity.py, S_STAR_XTOL), whose iterations a CPU's rounding can
+      end one step apart (up to the xtol), with the enskog force's 1e-10 relative rounding
+      (dem_gravity); 1e-8 is a hundred times both and far below the DEM's s* errors (~10 %). The
+      DEM's s* and its error are figures/dem_gravity_measured_sstar.csv's, copied.

@@ -151,4 +151,33 @@ facts:
       this regime should be very difficult to carring out. They reported to not have
       observed any upward motion after one hour.
 
+  - id: drag_is_linear
+    kind: paper_claim
+    statement: "The granular fluid's drag on the intruder is linear in its velocity (Eq. (drag))."
+    section: "Sec. V (Segregation forces), Eq. (drag)"
+    quote: >-
+      The drag force ${\bf f}_d$ is considered to be linear in the velocity of segregation
+      ${\bf u}(t)$
+
+  - id: drag_is_stokes
+    kind: paper_claim
+    statement: "The drag is Stokes's, 6 pi mu r_I u, with the Enskog viscosity mu = mu0 T^{1/2} of Appendix A."
+    section: "Sec. V (Segregation forces), Eqs. (drag) and (viscosity)"
+    quote: >-
+      and is like the Stokes' drag force \begin{equation} {\bf f}_d = -6\pi\mu r_I {\bf u}(t),
+
+  - id: drag_grows_as_r_i
+    kind: paper_claim
+    statement: "The drag grows in proportion to the intruder's radius, 6 pi mu r_I (Eq. (drag))."
+    section: "Sec. V (Segregation forces), Eq. (drag)"
+    quote: '{\bf f}_d = -6\pi\mu r_I {\bf u}(t),'
+
+  - id: t0_time_scale
+    kind: paper_claim
+    statement: "The rise approaches u_s on the time scale t0 phi^{D-1} that the Stokes drag sets (Eq. (u))."
+    section: "Sec. V (Segregation forces), Eq. (u)"
+    quote: >-
+      where the time--scale $t_0$ is given by \begin{equation} t_0 \equiv \frac{\Omega_D \rho }{6\pi D \mu
+      r_F^{1-D}}.
+
 not_available: []

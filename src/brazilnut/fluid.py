@@ -22,6 +22,7 @@ __all__ = [
     "kappa0_of",
     "xi_F_of",
     "mu0",
+    "mu0_of",
     "xi_F",
     "xi_I",
     "one_minus_e2",
@@ -96,17 +97,27 @@ def kappa0(scene: Scene):
     return kappa0_of(scene.D, scene.nu, scene.r_F, scene.rho)
 
 
+def mu0_of(D: int, nu, r_F, rho):
+    """:func:`mu0` as a function of plain arrays (nu, r_F [cm], rho [g cm^-3]), Appendix A.
+
+    The same expression with n and m_F from :func:`brazilnut.scene.number_density` and
+    :func:`brazilnut.scene.grain_mass`; no Scene check on nu, as for :func:`kappa0_of`.
+    """
+    nu = np.asarray(nu, dtype=float)
+    G = nu * pair_correlation(D, nu)
+    base = number_density(D, nu, r_F) * np.asarray(r_F, dtype=float) * np.sqrt(math.pi * grain_mass(r_F, rho))
+    if D == 2:
+        return 0.25 * base * (2.0 + 1.0 / G + (1.0 + 8.0 / math.pi) * G)
+    return base / 3.0 * (1.0 + 5.0 / (16.0 * G) + 0.8 * (1.0 + 12.0 / math.pi) * G)
+
+
 def mu0(scene: Scene):
     """Prefactor of the shear viscosity mu = mu0 T_g^{1/2}, Appendix A, Eq. (mu2D) and its 3D form.
 
     D = 2: (1/4) n r_F (pi m_F)^{1/2} [2 + 1/G + (1 + 8/pi) G];
     D = 3: (1/3) n r_F (pi m_F)^{1/2} [1 + 5/(16G) + (4/5)(1 + 12/pi) G].
     """
-    G = _G(scene)
-    base = scene.n * scene.r_F * np.sqrt(math.pi * scene.m_F)
-    if scene.D == 2:
-        return 0.25 * base * (2.0 + 1.0 / G + (1.0 + 8.0 / math.pi) * G)
-    return base / 3.0 * (1.0 + 5.0 / (16.0 * G) + 0.8 * (1.0 + 12.0 / math.pi) * G)
+    return mu0_of(scene.D, scene.nu, scene.r_F, scene.rho)
 
 
 def xi_F_of(D: int, nu, e, r_F, rho):

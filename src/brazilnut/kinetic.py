@@ -25,7 +25,7 @@ import math
 import numpy as np
 
 from ._checks import check_choice
-from .fluid import eos_factor, kappa0_of, one_minus_e2, pair_correlation, pair_correlation_derivative, xi_F_of
+from .fluid import eos_factor, kappa0_of, mu0_of, one_minus_e2, pair_correlation, pair_correlation_derivative, xi_F_of
 from .scene import grain_mass, number_density, omega_D
 
 KINETIC_LEVELS = ("exact", "inelastic")
@@ -181,6 +181,43 @@ def inelastic_coefficients(D: int, nu, T, e, r_F, rho):
     return {"kappa": k0 * kappa, "mu_n": T * k0 / n * mu_k * transfer, "gamma": 0.5 * d * n * T * nu0 * zeta,
             "a2": a2, "zeta*": zeta, "nu_kappa*": nu_k, "kappa_k*": kappa_k, "kappa*": kappa, "mu_k*": mu_k,
             "mu*": mu_k * transfer}
+
+
+def shear_viscosity(D: int, nu, T, e, r_F, rho, level: str = "exact"):
+    """Shear viscosity eta [g cm^{2-D} s^-1] of the small grains (the drag's Stokes forms).
+
+    ``exact``: Appendix A's mu = mu0 T^{1/2} (:func:`brazilnut.fluid.mu0_of`), the elastic
+    Enskog viscosity the paper's drag uses at every e. ``inelastic``: the inelastic Enskog
+    shear viscosity in the same approximation and from the same sources as
+    :func:`inelastic_coefficients` (Garzo & Dufty 1999; Garzo, Santos & Montanero 2007;
+    D = 3 as in Garzo, Tenneti, Subramaniam & Hrenya 2012, Eqs. (7.3)-(7.9) without the gas,
+    MFIX's GT_PDE_GTSH), in units of eta0 with chi = g0(nu), a2 of :func:`sonine_a2` and
+    zeta* of :func:`inelastic_coefficients`:
+
+    - nu_eta* = 3/(4D) chi (1 - e + 2D/3)(1 + e)(1 + 7 a2 / 16);
+    - eta_k* = [1 - 2^{D-2}/(D+2) (1 + e)(1 - 3e) nu chi] / (nu_eta* - zeta*/2);
+    - eta* = eta_k* [1 + 2^{D-1}/(D+2) nu chi (1 + e)] + D/(D+2) gamma*,
+      gamma* = 2^{2D+1}/(pi (D+2)) nu^2 chi (1 + e)(1 - a2 / 16) (the bulk viscosity).
+
+    At e = 1 this is Appendix A's mu0 T^{1/2} in both D (tests/test_kinetic.py); the a2
+    coefficients 7/16 and 1/16 are their D = 3 values, used in D = 2 too, as for mu_k*.
+    """
+    check_choice("level", level, KINETIC_LEVELS)
+    if level == "exact":
+        return mu0_of(D, nu, r_F, rho) * np.sqrt(_temperature(T))
+    nu = np.asarray(nu, dtype=float)
+    e = np.asarray(e, dtype=float)
+    d = D
+    state = inelastic_coefficients(D, nu, T, e, r_F, rho)  # the cooling rate and a2 of the same approximation
+    a2, zeta = state["a2"], state["zeta*"]
+    sigma = 2.0 * np.asarray(r_F, dtype=float)
+    eta0 = (d + 2) / 8.0 * math.gamma(d / 2.0) * math.pi ** (-(d - 1) / 2.0) * np.sqrt(
+        grain_mass(r_F, rho) * _temperature(T)) * sigma ** (1 - d)  # the elastic dilute viscosity
+    chi = pair_correlation(D, nu)
+    nu_eta = 3.0 / (4.0 * d) * chi * (1.0 - e + 2.0 * d / 3.0) * (1.0 + e) * (1.0 + 7.0 * a2 / 16.0)
+    eta_k = (1.0 - 2.0 ** (d - 2) / (d + 2) * (1.0 + e) * (1.0 - 3.0 * e) * nu * chi) / (nu_eta - 0.5 * zeta)
+    bulk = 2.0 ** (2 * d + 1) / (math.pi * (d + 2)) * nu**2 * chi * (1.0 + e) * (1.0 - a2 / 16.0)
+    return eta0 * (eta_k * (1.0 + 2.0 ** (d - 1) / (d + 2) * nu * chi * (1.0 + e)) + d / (d + 2.0) * bulk)
 
 
 # --------------------------------------------------------------------------

@@ -21,14 +21,14 @@ import yaml
 from scipy import stats
 
 from brazilnut.dem import gas_input
-from brazilnut.dem.gas import GasBox
+from brazilnut.dem.gas import DRAG_KEYS, GasBox
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "data" / "dem" / "scene"
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
-from common.dem import engine as lammps  # noqa: E402
 from common.confront.scene import point_table  # noqa: E402
 from common.dem.scene import BOX_KEYS, sweep  # noqa: E402
+from rerun_check import rerun_first_steps  # noqa: E402
 
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["dem_scene"]
 K = float(CONFIG["analysis"]["se_criterion"])
@@ -55,7 +55,7 @@ def box_of(row) -> GasBox:
 def test_the_run_table_names_every_key_of_a_box():
     from dataclasses import fields
 
-    assert set(BOX_KEYS) == {f.name for f in fields(GasBox)} - {"D", "phi", "e", "nu", "intruder", "seed"}
+    assert set(BOX_KEYS) == {f.name for f in fields(GasBox)} - {"D", "phi", "e", "nu", "intruder", "seed", *DRAG_KEYS}
 
 
 def test_every_committed_run_is_one_the_config_asks_for_and_the_first_stage_is_complete(runs):
@@ -164,20 +164,6 @@ def test_the_bath_holds_its_temperature_where_nothing_dissipates(runs):
 
 
 def test_a_committed_input_reruns_its_first_steps(runs, tmp_path):
-    """The first START_STEPS of a 3D case-1 run, rerun now, against the committed start
-    (a short horizon: chaos and libm differences make long horizons diverge)."""
+    """The first START_STEPS of a 3D case-1 run, rerun now, against the committed start."""
     row = runs[(runs["D"] == 3) & (runs["intruder"] == "free")].iloc[0]
-    run = row["run"]
-    text = (ROOT / row["input"]).read_text()
-    first_run = f"run             {gas_input.START_STEPS}\n"
-    (tmp_path / f"in.{run}").write_text(text[: text.index(first_run) + len(first_run)])
-    with open(tmp_path / "log.txt", "w") as log:
-        lammps.run(tmp_path / f"in.{run}", log)
-    steps, now = lammps.read_dump(tmp_path / f"start.{run}", gas_input.START_COLUMNS)
-    committed = pd.read_csv(DATA / "starts" / f"{run}.start.csv")
-    then = committed[list(gas_input.START_COLUMNS)].to_numpy(float).reshape(now.shape)
-    assert np.array_equal(committed["step"].unique(), steps)
-    assert np.array_equal(now[..., :2], then[..., :2])  # the same atoms, ids and types
-    np.testing.assert_allclose(now[..., 2:5], then[..., 2:5], rtol=0, atol=1e-9)  # cm
-    np.testing.assert_allclose(now[..., 5:], then[..., 5:], rtol=1e-6, atol=1e-8)  # cm/s
-    assert np.abs(now[-1, :, 2:5] - now[0, :, 2:5]).max() > 1e-4  # the grains did move
+    rerun_first_steps(ROOT / row["input"], DATA / "starts" / f"{row['run']}.start.csv", row["run"], tmp_path)

@@ -9,10 +9,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow"))
-from workflow_helpers import copy_workflow, planned_jobs, snakemake  # noqa: E402
+from workflow_helpers import copy_workflow, planned_jobs, set_block, snakemake  # noqa: E402
 
 ENGINE_RULES = {"simulate_dem_scene", "measure_dem_scene", "collect_dem_scene", "dem_scene", "dem_scene_stage"}
 #: What data/dem/scene/runs.csv must hold for every run (the scene's contract).
@@ -23,13 +22,7 @@ RUN_COLUMNS = ["run", "D", "phi", "e", "nu_set", "nu_box", "kn", "friction", "T_
 
 
 def set_scene(tree, change):
-    """Rewrite the copy's dem_scene: block (a --configfile would merge into it)."""
-    path = tree / "config" / "config.yaml"
-    text = path.read_text()
-    config = yaml.safe_load(text)
-    change(config["dem_scene"])
-    path.write_text(text[: text.index("\ndem_scene:")] + "\n" + yaml.safe_dump({"dem_scene": config["dem_scene"]},
-                                                                              sort_keys=False))
+    set_block(tree, "dem_scene", change)
 
 
 def tiny(block):

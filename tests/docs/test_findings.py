@@ -61,8 +61,22 @@ def test_a_renumbered_row_stops_the_findings_with_its_anchor():
 
 def test_a_force_not_yet_measured_is_said_to_be_and_one_measured_says_its_rows(monkeypatch):
     rows = {r["anchor"]: r for r in glance()}
-    assert "not yet measured in the DEM" in cf.forces(rows)
-    first, second = cf.FORCE_STAGES
-    monkeypatch.setattr(cf, "FORCE_STAGES", [(first[0], lambda rows: "The buoyancy: measured."), second])
+    (first, _), (second, _) = cf.FORCE_STAGES
+    monkeypatch.setattr(cf, "FORCE_STAGES", [(first, None), (second, None)])
     line = cf.forces(rows)
-    assert "The buoyancy: measured." in line and second[0] in line and first[0] not in line
+    assert "not yet measured in the DEM" in line and first in line and second in line
+    monkeypatch.setattr(cf, "FORCE_STAGES", [(first, lambda rows: "the buoyancy: measured."), (second, None)])
+    line = cf.forces(rows)
+    assert "the buoyancy: measured. Not yet measured in the DEM" in line and second in line and first not in line
+    monkeypatch.setattr(cf, "FORCE_STAGES", [(first, lambda rows: "one."), (second, lambda rows: "two.")])
+    assert cf.forces(rows).endswith("one. Two.")  # every stage's sentence after the first starts a sentence
+
+
+def test_every_measured_forces_sentence_is_in_the_readme():
+    rows = {r["anchor"]: r for r in glance()}
+    block = readme_block()
+    for force, function in cf.FORCE_STAGES:
+        if function is not None:
+            sentence = function(rows)
+            assert sentence[1:] in block, force  # its first letter may be capitalised after a full stop
+            assert force not in block, force

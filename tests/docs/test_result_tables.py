@@ -112,6 +112,32 @@ def scene_points(table):
     return pick("exact", "corrected").merge(lin, on=key).merge(printed, on=key)
 
 
+def gravity_flags(r):
+    """A measured point's flags cell: condensed, floor_driven, then "not fluid" (bulk packing outside
+    0.1-0.35), comma-separated, or "—" for none."""
+    named = [k for k in ("condensed", "floor_driven") if bool(r[k])] + ([] if bool(r["fluid"]) else ["not fluid"])
+    return ", ".join(named) or "—"
+
+
+def pair(column, error):
+    return lambda r: (r[column], r[error])
+
+
+GRAVITY_POINT = {"D": "D", "drive": "drive", "e": "e", "φ": "phi", "s": "s"}
+GRAVITY_MODELS = ("paper", "weight", "archimedes", "nonequipartition", "enskog")  # the least-model order
+
+
+def gravity_sign(sign):
+    """+ above the grains, − below, 0 neither."""
+    return {1: "+", -1: "−", 0: "0"}[int(sign)]
+
+
+def gravity_least(value, note):
+    """A least-model cell: the model (or "none"), and the group's note in brackets."""
+    text = value if isinstance(value, str) and value else "none"
+    return f"{text} ({note})" if isinstance(note, str) and note else text
+
+
 # table -> the CSV, its rows the table shows, the key columns that find a table row's CSV row,
 # and what every other column is: text, a number, or a measurement (value, standard error).
 SPECS = {
@@ -193,6 +219,95 @@ SPECS = {
                   # the hard-grain limit of the two stiffnesses (common/dem/cooling.py with_hard_limit), on the stiffest row
                   "ζ_hard / ζ_enskog": lambda r: (r["zeta_hard"] / r["zeta_enskog"], r["zeta_hard_err"] / r["zeta_enskog"]),
                   "ζ_hard / ζ_inelastic": lambda r: (r["zeta_hard"] / r["zeta_inelastic"], r["zeta_hard_err"] / r["zeta_inelastic"])}),
+    "dem_drag_points": dict(
+        csv="figures/dem_drag.csv", rows=lambda t: t, key={"point": "point"},
+        text={"least model": lambda r: r["least_model"]},
+        number={"D": lambda r: r["D"], "ν asked": lambda r: r["nu_set"], "e": lambda r: r["e"], "φ": lambda r: r["phi"],
+                "r0/r_I": lambda r: r["r0_ratio"], "forces": lambda r: r["forces"], "ν box": lambda r: r["nu_box"],
+                "ν near": lambda r: r["nu_near"],
+                "T near [erg]": lambda r: r["T_near_erg"], "U/v_th max": lambda r: r["U_max_over_vth"],
+                "Re max": lambda r: r["Re_max"], "linearity [SE]": lambda r: r["linearity_sigma"],
+                "U at F = 0 [SE]": lambda r: r["U_null"] / r["U_null_err"], "6πμr_I": lambda r: r["zeta_paper"],
+                "4πμr_I": lambda r: r["zeta_slip"], "kinetic": lambda r: r["zeta_kinetic"],
+                "kinetic at ν box": lambda r: r["zeta_kinetic_box"],
+                "kinetic ∥ slip": lambda r: r["zeta_parallel"], "6πμr_I, inelastic μ": lambda r: r["zeta_paper_inelastic"],
+                "m_I/ζ [ms]": lambda r: 1e3 * r["m_I_g"] / r["zeta"], "t0 φ^(D−1) [ms]": lambda r: 1e3 * r["tau_paper_s"]},
+        measured={"ζ [g/s]": lambda r: (r["zeta"], r["zeta_err"]),
+                  "ζ, smallest F": lambda r: (r["zeta_low"], r["zeta_low_err"]),
+                  "ζ, largest F": lambda r: (r["zeta_high"], r["zeta_high_err"]),
+                  "ζ_Einstein / ζ_lab": lambda r: (r["zeta_einstein"] / r["zeta_lab"],
+                                                   r["zeta_einstein"] / r["zeta_lab"] * math.hypot(
+                                                       r["zeta_einstein_err"] / r["zeta_einstein"],
+                                                       r["zeta_lab_err"] / r["zeta_lab"])),
+                  "ζ_lab [g/s]": lambda r: (r["zeta_lab"], r["zeta_lab_err"]),
+                  "T_I / T near": lambda r: (r["T_I_over_T_near"], r["T_I_over_T_near_err"]),
+                  "c (bath)": lambda r: (r["c_bath"], r["c_bath_err"])}),
+    "dem_drag_cost": dict(
+        csv="data/dem/drag/runs.csv", rows=lambda t: t, key={"run": "run"}, text={},
+        number={"grains": lambda r: r["n_grains"], "measured [s]": lambda r: r["samples"] * r["sample_every_s"],
+                "engine [s]": lambda r: r["wall_s"], "µs per grain-step": lambda r: 1e6 * r["wall_s"] / r["grain_steps"],
+                "relative SE of F/U": lambda r: r["U_err"] / r["U"] if r["force_dyn"] != 0 else math.nan,
+                "drift [SE]": lambda r: r["drift_sigma"]},
+        measured={"U [cm/s]": lambda r: (r["U"], r["U_err"])}),
+    "dem_gravity_measured": dict(
+        csv="figures/dem_gravity_measured.csv", rows=lambda t: t, key=GRAVITY_POINT, text={"flags": gravity_flags},
+        number={"seeds": lambda r: r["seeds"], "ν at intruder": lambda r: r["nu_at_intruder"],
+                "ν bulk": lambda r: r["nu_bulk"], "T bulk [erg]": lambda r: r["T_bulk_erg"]},
+        measured={"z_rel [d]": pair("z_rel_d", "z_rel_err_d"), "T_I/T_F": pair("T_ratio", "T_ratio_err")}),
+    "dem_gravity_measured_sstar": dict(
+        csv="figures/dem_gravity_measured_sstar.csv", rows=lambda t: t,
+        key={"D": "D", "drive": "drive", "e": "e", "φ": "phi"}, text={"bracket": lambda r: r["bracket"]},
+        number={"s values": lambda r: r["s_values"]}, measured={"s*": pair("s_star_dem", "s_star_dem_err")}),
+    # the models against the bed under gravity (common/confront/gravity.py)
+    "dem_gravity_points": dict(
+        csv="figures/dem_gravity.csv", rows=lambda t: t, key=GRAVITY_POINT,
+        text={"flags": lambda r: r["flags"] if isinstance(r["flags"], str) and r["flags"] else "—",
+              "signs: DEM; " + ", ".join(GRAVITY_MODELS): lambda r: gravity_sign(r["sign_dem"]) + "; " + ", ".join(
+                  gravity_sign(r[f"sign_{m}"]) for m in GRAVITY_MODELS)},
+        number={"seeds": lambda r: r["seeds"], "T_I/T nonequipartition": lambda r: r["T_ratio_nonequipartition"],
+                **{f"z_rel {m} [d]": (lambda m: lambda r: r[f"z_rel_d_{m}"])(m)
+                   for m in ("archimedes", "nonequipartition", "enskog")},
+                **{f"u_s {m} [cm/s]": (lambda m: lambda r: r[f"u_s_{m}"])(m) for m in GRAVITY_MODELS[1:]}},
+        measured={"z_rel [d]": pair("z_rel_d", "z_rel_err_d"), "T_I/T_F": pair("T_ratio", "T_ratio_err"),
+                  "u_s [cm/s]": pair("u_s", "u_s_err")}),
+    "dem_gravity_sstar": dict(
+        csv="figures/dem_gravity_sstar.csv", rows=lambda t: t, key={"D": "D", "drive": "drive", "e": "e", "φ": "phi"},
+        text={"bracket": lambda r: r["bracket"],
+              "least (the library's four)": lambda r: gravity_least(r["least_library"], r["least_note"]),
+              "least (with enskog)": lambda r: gravity_least(r["least"], r["least_note"])},
+        number={"s judged": lambda r: r["judged_s"],
+                **{f"s* {m}": (lambda m: lambda r: r[f"s_star_{m}"])(m) for m in GRAVITY_MODELS[1:]}},
+        measured={"s* DEM": pair("s_star_dem", "s_star_dem_err")}),
+    "dem_gravity_releases": dict(
+        csv="data/dem/gravity/releases.csv", rows=lambda t: t.drop_duplicates("run"), key={"run": "run"},
+        text={"drive": lambda r: r["drive"]},
+        number={"φ": lambda r: r["phi"], "s": lambda r: r["s"], "releases": lambda r: r["releases"],
+                "hold [d]": lambda r: r["hold_d"], "window from [s]": lambda r: r["window_lo_s"],
+                "window to [s]": lambda r: r["window_hi_s"]},
+        measured={"steady ⟨z_I⟩ [d]": pair("z_steady_d", "z_steady_err_d"), "late z [d]": pair("z_late_d", "z_late_err_d"),
+                  "u_s [cm/s]": pair("u_s", "u_s_err")}),
+    "dem_gravity_friction": dict(
+        csv="data/dem/gravity/friction.csv", rows=lambda t: t, key={"run": "run"}, text={"drive": lambda r: r["drive"]},
+        number={"φ": lambda r: r["phi"], "s": lambda r: r["s"], "height [d]": lambda r: r["height_d"],
+                "F [dyn]": lambda r: r["push_dyn"], "drift / thermal": lambda r: r["v_drift_over_thermal"]},
+        measured={"⟨v_x⟩ [cm/s]": pair("v_drift", "v_drift_err"), "γ [g/s]": pair("gamma", "gamma_err")}),
+    "dem_gravity_convergence": dict(
+        csv="figures/dem_gravity_convergence.csv", rows=lambda t: t, key={"variant": "variant"},
+        text={"drive": lambda r: r["drive"]},
+        number={"φ": lambda r: r["phi"], "s": lambda r: r["s"], "z_F [d]": lambda r: r["z_F_d"],
+                "z_F, default": lambda r: r["z_F_d_default"]},
+        measured={**{head: pair(col, f"{col}_err") for head, col in (("z_rel [d]", "z_rel_d"), ("T_I/T_F", "T_ratio"),
+                                                                    ("ν bulk", "nu_bulk"), ("T bulk [erg]", "T_bulk_erg"))},
+                  **{f"{head}, default": pair(f"{col}_default", f"{col}_err_default")
+                     for head, col in (("z_rel", "z_rel_d"), ("T_I/T_F", "T_ratio"), ("ν bulk", "nu_bulk"),
+                                       ("T bulk", "T_bulk_erg"))}}),
+    "dem_gravity_cost": dict(
+        csv="data/dem/gravity/engine.csv", rows=lambda t: t, key={"run": "run"}, text={"kind": lambda r: r["kind"]},
+        number={"grains": lambda r: r["n_grains"], "simulated [s]": lambda r: r["simulated_s"],
+                "steps": lambda r: r["steps"], "engine [s]": lambda r: r["wall_s"],
+                "µs per grain-step": lambda r: 1e6 * r["wall_s"] / r["grain_steps"],
+                "reduction / engine": lambda r: r["measure_s"] / r["wall_s"]},
+        measured={}),
     "dem_scan": dict(
         csv="data/dem/runs.csv", rows=lambda t: t[t["geometry"].str.startswith("scan_")], key={"run": "run"},
         text={},
@@ -340,3 +455,17 @@ def test_convergence_shifts_are_differences_from_the_coarser_bed_in_combined_sta
             assert z is not None and close(z, (x - x0) / math.hypot(se, se0)), (r["geometry"], head)
             compared += 1
     assert compared, "no bed compared with another"
+
+
+def test_the_gravity_convergence_shifts_are_the_variants_differences_in_combined_standard_errors():
+    """The bracket after each variant's value is (x - x_default) / sqrt(se^2 + se_default^2)."""
+    spec, header, cells, source = table_and_csv("dem_gravity_convergence")
+    for row in cells:
+        r = csv_row(spec, header, row, source)
+        for head, column in (("z_rel [d]", "z_rel_d"), ("T_I/T_F", "T_ratio"), ("ν bulk", "nu_bulk"),
+                             ("T bulk [erg]", "T_bulk_erg")):
+            if row[header.index(head)] == "—":
+                continue
+            _, _, z = measurement(row[header.index(head)])
+            shift = (r[column] - r[f"{column}_default"]) / math.hypot(r[f"{column}_err"], r[f"{column}_err_default"])
+            assert z is not None and close(z, shift), (r["variant"], head)

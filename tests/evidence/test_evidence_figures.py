@@ -121,16 +121,18 @@ def test_claims_table_has_every_claim_with_a_verdict(figures, root):
     weight = sections.get("With the intruder's weight", "")
     dem = sections.get("Against the DEM", "")
     scene = sections.get("The paper's scene in the DEM", "")
+    drag = sections.get("The drag in the DEM", "")
 
     def numbered(part):
         return [line for line in part.splitlines()
                 if line.startswith("| ") and re.fullmatch(r'(<a id="[^"]+"></a>)?\d+', line.split("|")[1].strip())]
 
-    rows = numbered(main) + numbered(dem) + numbered(weight) + numbered(scene)
+    rows = numbered(main) + numbered(dem) + numbered(weight) + numbered(scene) + numbered(drag)
     assert len(numbered(main)) >= 8 and len(numbered(weight)) >= 3 and all("**" in row for row in rows)
     config = yaml.safe_load((root / "config" / "config.yaml").read_text())
     assert len(numbered(dem)) == (5 if "dem_validation" in config else 0)
     assert len(numbered(scene)) >= (6 if "dem_scene" in config else 0)
+    assert len(numbered(drag)) == (5 if "dem_drag" in config else 0)
     # every claim of data/paper_claims.yaml is the words of a row, and every row's words are a claim
     words = [row.split("|")[2] for row in rows]
     for fact in facts:

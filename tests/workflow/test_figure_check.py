@@ -88,6 +88,13 @@ def test_a_changed_text_value_counts_its_rows(pair):
     assert (check.status, column.name, column.changed_rows, column.max_abs) == (fd.NUMBERS_CHANGED, "field", 1, None)
 
 
+def test_an_empty_text_cell_equals_an_empty_text_cell_and_a_filled_one_does_not():
+    old = pd.DataFrame({"least": ["weight", None, "archimedes"], "x": [1.0, 2.0, 3.0]})
+    assert fd.judge_column("least", old, old.copy(), fd.Tolerance(rtol=1e-8)) is None
+    filled = old.assign(least=["weight", "enskog", "archimedes"])
+    assert fd.judge_column("least", old, filled, fd.Tolerance(rtol=1e-8)).changed_rows == 1
+
+
 def test_a_shown_column_is_reported_with_its_size_but_not_compared(pair):
     committed, new = pair
     write_figure(new, table=TABLE.assign(u_s=TABLE["u_s"] * 2, field=["a", "b", "c"]))
@@ -333,6 +340,21 @@ def test_a_floor_on_the_scale_passes_rounding_near_zero_that_a_relative_toleranc
     assert strict.beyond_rows == 2 and floored.within and floored.of_tolerance == pytest.approx(2.2e-4, rel=0.1)
     assert fd.judge_column("d", old, old + 1e-11, fd.Tolerance(columns={"d": fd.ColumnRule("number", 1e-12, 1e-12)})
                            ).beyond_rows == 3
+
+
+def test_a_text_column_with_empty_cells_is_unchanged_when_read_twice_and_changed_when_a_cell_is(tmp_path):
+    # a CSV's empty cell reads back as missing; the same file read twice has not changed
+    path = tmp_path / "t.csv"
+    path.write_text("point,fit\na,\nb,\"2, 4\"\n")
+    old, new = pd.read_csv(path), pd.read_csv(path)
+    assert fd.judge_column("fit", old, new, fd.Tolerance()) is None
+    moved = new.copy()
+    moved.loc[1, "fit"] = "2, 6"
+    diff = fd.judge_column("fit", old, moved, fd.Tolerance())
+    assert diff.changed_rows == 1 and not diff.within
+    filled = new.copy()
+    filled.loc[0, "fit"] = "4, 6"  # an empty cell given a value is a change too
+    assert fd.judge_column("fit", old, filled, fd.Tolerance()).changed_rows == 1
 
 
 def test_the_summary_has_one_row_per_figure_with_status_verdict_and_worst_difference(pair, tmp_path):

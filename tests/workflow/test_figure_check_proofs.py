@@ -123,6 +123,9 @@ def test_rounding_noise_of_another_cpu_on_every_figure_is_within_tolerance(tmp_p
         if set(check.files) <= {".md", ".rst"} or name == "claims/glance":
             assert check.status == fd.IDENTICAL, name
             continue
+        if set(check.files) <= {".csv", ".md"} and pd.read_csv(FIGURES / f"{name}.csv").empty:
+            assert check.status == fd.IDENTICAL, name  # a table with no rows yet has no number to move
+            continue
         assert check.status == fd.WITHIN_TOLERANCE, name
         if ".png" in check.files:  # a drawn figure; a table's CSV (cooling) has its .md beside it instead
             assert check.files[".png"].rms > 0 and check.files[".pdf"].status == fd.CHANGED, name

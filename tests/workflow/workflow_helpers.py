@@ -47,3 +47,18 @@ def planned_jobs(done) -> dict:
         return {}
     table = text.split("Job stats:", 1)[1].split("total", 1)[0]
     return {rule: int(count) for rule, count in re.findall(r"^(\w+)\s+(\d+)\s*$", table, re.M)}
+
+
+def set_block(tree: Path, name: str, change) -> None:
+    """Rewrite the copy's top-level config block `name` by change(block) in place (a --configfile
+    would merge into it, not replace it); the other blocks and their comments stay as they are."""
+    import yaml
+
+    path = tree / "config" / "config.yaml"
+    text = path.read_text()
+    start = text.index(f"\n{name}:") + 1
+    after = re.search(r"^[A-Za-z_]\w*:", text[start + len(name) + 1:], re.M)
+    end = start + len(name) + 1 + after.start() if after else len(text)
+    block = yaml.safe_load(text)[name]
+    change(block)
+    path.write_text(text[:start] + yaml.safe_dump({name: block}, sort_keys=False) + "\n" + text[end:])

@@ -33,7 +33,11 @@ CLAIMS_SECTIONS = [
     "workflow/scripts/common/claims/dem.py",
     "workflow/scripts/common/claims/dem_scene.py",
     "workflow/scripts/common/claims/model_ladder.py",
+    "workflow/scripts/common/claims/dem_drag.py",
+    "workflow/scripts/common/claims/dem_gravity.py",
 ]
+# the section "The intruder under gravity in the DEM": with the block dem_gravity: and its committed runs
+GRAVITY_CLAIMS = "dem_gravity" in config and Path("data/dem/gravity/runs.csv").exists()
 if EVIDENCE["weight"]["height"]["scene"] not in EVIDENCE["weight"]["scenes"]:
     print(f"Config error: evidence.weight.height.scene = {EVIDENCE['weight']['height']['scene']!r} is not one of "
           f"evidence.weight.scenes ({', '.join(EVIDENCE['weight']['scenes'])}).", file=sys.stderr)
@@ -230,6 +234,11 @@ rule tabulate_claims:
            if "dem_scene" in config else {}),
         # its row on the dissipation: the homogeneous cooling runs, when the config has the block dem_cooling:
         **({"cooling": "figures/cooling.csv"} if "dem_cooling" in config else {}),
+        # the section "The drag in the DEM" and its row of the weight's, when the config has the block dem_drag:
+        **({"dem_drag": "figures/dem_drag.csv"} if "dem_drag" in config else {}),
+        # the section "The intruder under gravity in the DEM" (common/confront/gravity.py's tables)
+        **({"dem_gravity": "figures/dem_gravity.csv", "dem_gravity_sstar": "figures/dem_gravity_sstar.csv",
+            "gravity_module": "workflow/scripts/common/confront/gravity.py"} if GRAVITY_CLAIMS else {}),
     output:
         claims=report("figures/claims.md", caption="../report/claims.rst", category="Evidence"),
         # the per-point tables the rows link, and the glance table for the report's front page
@@ -243,6 +252,8 @@ rule tabulate_claims:
             },
             "dem_validation": config.get("dem_validation"),
             "dem_scene_se": config["dem_scene"]["analysis"]["se_criterion"] if "dem_scene" in config else None,
+            "dem_drag_se": config["dem_drag"]["analysis"]["se_criterion"] if "dem_drag" in config else None,
+            "dem_gravity_se": config["dem_gravity"]["analysis"]["se_criterion"] if GRAVITY_CLAIMS else None,
         },
     log:
         "logs/tabulate/claims.log",

@@ -19,6 +19,8 @@ properties:
   dem_validation: {$ref: "#/$defs/dem_validation"}
   dem_scene: {$ref: "#/$defs/dem_scene"}
   dem_cooling: {$ref: "#/$defs/dem_cooling"}
+  dem_drag: {$ref: "#/$defs/dem_drag"}
+  dem_gravity: {$ref: "#/$defs/dem_gravity"}
 
 $defs:
   not_nan:
@@ -611,6 +613,131 @@ $defs:
         type: object
         additionalProperties: {type: object}
 
+  # ---- the bed under gravity in the DEM (workflow/rules/dem_gravity.smk) ---------------------------------
+  # The keys' ranges are GravityBed's (src/brazilnut/dem/gravity.py), which checks every run at parse time.
+  dem_gravity:
+    description: "the bed under gravity in the DEM: engine, default bed, drives, seeds, analysis, scan, points, releases, friction, variants"
+    type: object
+    additionalProperties: false
+    required: [engine, defaults, drives, seeds, analysis, points]
+    properties:
+      engine:
+        type: object
+        additionalProperties: false
+        required: [ranks]
+        properties:
+          ranks: {description: "MPI ranks per run: an integer >= 1", type: integer, minimum: 1}
+      defaults:
+        description: "every key of a bed but its point (D, drive, phi, s, e), seed and mode"
+        type: object
+        additionalProperties: false
+        required: [n_grains, width_d, ceiling_d, r_F, rho, g, kn, dt_fraction, T_bath_erg, bath_damp_s, Gamma, f_hz,
+                   warmup_s, sim_time_s, frame_every_s, chunk_s, force_every, hold_d, releases, release_s, return_s,
+                   rest_s, push_g]
+        properties:
+          n_grains: {type: integer}
+          width_d: {type: number}
+          ceiling_d: {type: number}
+          r_F: {type: number}
+          rho: {type: number}
+          g: {type: number}
+          kn: {type: number}
+          dt_fraction: {type: number}
+          T_bath_erg: {type: number}
+          bath_damp_s: {type: number}
+          Gamma: {type: number}
+          f_hz: {type: number}
+          warmup_s: {type: number}
+          sim_time_s: {type: number}
+          frame_every_s: {type: number}
+          chunk_s: {type: number}
+          force_every: {type: integer}
+          hold_d: {type: [number, "null"]}
+          releases: {type: integer}
+          release_s: {type: number}
+          return_s: {type: number}
+          rest_s: {type: number}
+          push_g: {type: number}
+      drives:
+        description: "per drive (bath, vibrated), keys of defaults it changes"
+        type: object
+        additionalProperties: false
+        properties:
+          bath: {type: object}
+          vibrated: {type: object}
+      seeds: {description: "seeds: a non-empty list of distinct positive integers", type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
+      close_seeds: {description: "the seeds of the points where the verdict is close", type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
+      analysis:
+        type: object
+        additionalProperties: false
+        required: [se_criterion, force_margin_d, release_window]
+        properties:
+          se_criterion: {description: "verdicts' tolerance in combined standard errors: > 0", type: number, exclusiveMinimum: 0}
+          force_margin_d: {description: "grain diameters above the floor's reach + r_I where the force balance is judged: >= 0", type: number, minimum: 0}
+          release_window: {description: "u_s's window: fractions 0 <= lo < hi <= 1 of the way to the steady height", type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1}}
+      scan:
+        type: object
+        additionalProperties: false
+        required: [at, states]
+        properties:
+          at: {type: object}
+          keys: {type: object}
+          states: {type: array, minItems: 1, items: {type: object, required: [Gamma, f_hz]}}
+          stage: {type: integer, minimum: 1}
+      points:
+        description: "named groups: D, drive, e, s (phi -> list of s), close (phi -> the s run with close_seeds), keys, stage"
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [D, drive, e, s]
+          properties:
+            D: {enum: [2, 3]}
+            drive: {enum: [bath, vibrated]}
+            e: {type: number}
+            s: {type: object}
+            close: {type: object}
+            keys: {type: object}
+            stage: {type: integer, minimum: 1}
+            close_stage: {description: "the stage of the close points' further seeds (default: stage)", type: integer, minimum: 1}
+      releases:
+        description: "named groups of release points: D, drive, e, at (phi -> list of {s, hold_d, ...}), keys, stage"
+        type: object
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [D, drive, e, at]
+          properties:
+            D: {enum: [2, 3]}
+            drive: {enum: [bath, vibrated]}
+            e: {type: number}
+            at: {type: object}
+            keys: {type: object}
+            stage: {type: integer, minimum: 1}
+      friction:
+        description: "named friction points: D, drive, e, phi, s, heights_d (the intruder's centre), keys, stage"
+        type: object
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [D, drive, e, phi, s, heights_d]
+          properties:
+            D: {enum: [2, 3]}
+            drive: {enum: [bath, vibrated]}
+            e: {type: number}
+            phi: {type: number}
+            s: {type: number}
+            heights_d: {type: array, minItems: 1, items: {type: number}}
+            keys: {type: object}
+            stage: {type: integer, minimum: 1}
+      variants:
+        description: "named variants (the convergence study): at (D, drive, phi, s, e), the keys they change, stage"
+        type: object
+        additionalProperties:
+          type: object
+          required: [at]
+
   # ---- the homogeneous cooling state in the DEM (workflow/rules/dem_cooling.smk) ----------------------
   # The keys' ranges are CoolingBox's (src/brazilnut/dem/cooling.py), which checks every run at parse time.
   dem_cooling:
@@ -663,3 +790,51 @@ $defs:
             nu: {type: number}
             e: {type: array, minItems: 1, items: {type: number}}
             kn: {type: array, minItems: 1, items: {type: number}}
+
+  # ---- the drag on the intruder in the DEM (workflow/rules/dem_drag.smk) ------------------------------
+  # A run's box is the scene's (dem_scene: defaults) under these keys; GasBox (src/brazilnut/dem/gas.py)
+  # checks every run at parse time.
+  dem_drag:
+    description: "the drag on the intruder in the DEM: engine, keys of a box over the scene's defaults, seed, analysis, points"
+    type: object
+    additionalProperties: false
+    required: [engine, defaults, seed, analysis, points]
+    properties:
+      engine:
+        type: object
+        additionalProperties: false
+        required: [ranks]
+        properties:
+          ranks: {description: "MPI ranks per run: an integer >= 1", type: integer, minimum: 1}
+      defaults:
+        description: "keys of a box (GasBox) over the scene's defaults"
+        type: object
+        propertyNames: {enum: [kn, friction, r_F, rho, T_set_erg, thermostat_damp_s, thermostat_zero, margin, box_d,
+                               dt_fraction, melt_s, sim_time_s, measured_from_s, frame_every_s, series_every_s]}
+        required: [series_every_s]
+      seed: {description: "the first force's seed: a positive integer", type: integer, minimum: 1}
+      analysis:
+        type: object
+        additionalProperties: false
+        required: [blocks, cutoff_factor, window_s, se_criterion]
+        properties:
+          blocks: {description: "blocks per run: an integer >= 2", type: integer, minimum: 2}
+          cutoff_factor: {description: "the autocorrelation's cutoff in its correlation times: > 0", type: number, exclusiveMinimum: 0}
+          window_s: {type: number, exclusiveMinimum: 0}
+          se_criterion: {description: "the claims' tolerance in combined standard errors: > 0", type: number, exclusiveMinimum: 0}
+      points:
+        description: "named points: D, phi, nu, e, r0_ratio, forces (a list, dyn), sim_time_s (a number or one per force), stage"
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          required: [D, phi, nu, e, r0_ratio, forces]
+          properties:
+            D: {enum: [2, 3]}
+            phi: {type: number}
+            nu: {type: number}
+            e: {type: number}
+            r0_ratio: {type: number}
+            forces: {type: array, minItems: 1, items: {type: number}}
+            sim_time_s: {type: [number, array]}
+            stage: {type: integer, minimum: 1}

@@ -8,8 +8,6 @@ as a compressed array file, the first few hundred steps of the intruder and its 
 
 import json
 import shutil
-import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -28,14 +26,7 @@ with open(snakemake.log[0], "w") as log:
     log.write(f"dt = {bed.dt:.6g} s ({bed.dt / bed.contact_time:.3g} t_c), {bed.periods} periods, "
               f"A = {bed.amplitude:.4g} cm, {ranks} MPI rank(s)\n")
     log.flush()
-    with tempfile.TemporaryDirectory(prefix=f"dem-{run}-") as scratch:
-        work = Path(scratch)
-        (work / f"in.{run}").write_text(lammps_input.render(bed, run))
-        try:
-            wall = lammps.run(work / f"in.{run}", log, ranks=ranks)
-        except lammps.LammpsError as error:
-            log.write(f"{error}\n")
-            sys.exit(f"{error}")
+    with lammps.scratch_run("dem", run, lammps_input.render(bed, run), log, ranks) as (work, wall):
         steps, data = lammps.read_dump(work / f"dump.{run}", lammps_input.DUMP_COLUMNS[bed.D])
         start_steps, start = lammps.read_dump(work / f"start.{run}", lammps_input.START_COLUMNS[bed.D])
         thermo = lammps.thermo_table((work / f"log.{run}").read_text())

@@ -9,7 +9,6 @@ has finished without error with every grain still in the box.
 import json
 import shutil
 import sys
-import tempfile
 from pathlib import Path
 
 import pandas as pd
@@ -28,14 +27,7 @@ with open(snakemake.log[0], "w") as log:
     log.write(f"DEM cooling run {run}: {box}\n{box.n_grains} grains, box {box.box_cm:.6g} cm, dt = {box.dt:.6g} s, "
               f"{box.melt_steps} + {box.run_steps} steps, {ranks} MPI rank(s)\n")
     log.flush()
-    with tempfile.TemporaryDirectory(prefix=f"dem-cooling-{run}-") as scratch:
-        work = Path(scratch)
-        (work / f"in.{run}").write_text(render(box, run))
-        try:
-            wall = lammps.run(work / f"in.{run}", log, ranks=ranks)
-        except lammps.LammpsError as error:
-            log.write(f"{error}\n")
-            sys.exit(f"{error}")
+    with lammps.scratch_run("dem-cooling", run, render(box, run), log, ranks) as (work, wall):
         thermo = lammps.thermo_table((work / f"log.{run}").read_text())
         cooling = [row for row in thermo if "c_ke" in row]
         if len(cooling) != box.samples + 1:

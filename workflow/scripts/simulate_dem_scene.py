@@ -11,7 +11,6 @@ has finished without error and the packing is the one asked for.
 import json
 import shutil
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -34,14 +33,7 @@ with open(snakemake.log[0], "w") as log:
     log.write(f"{box.n_grains} grains, nu = {box.nu_box:.6g}, box {box.box_cm:.6g} cm, dt = {box.dt:.6g} s "
               f"({box.dt / box.contact_time:.3g} t_c), {box.melt_steps + box.run_steps} steps, {ranks} MPI rank(s)\n")
     log.flush()
-    with tempfile.TemporaryDirectory(prefix=f"dem-scene-{run}-") as scratch:
-        work = Path(scratch)
-        (work / f"in.{run}").write_text(gas_input.render(box, run))
-        try:
-            wall = lammps.run(work / f"in.{run}", log, ranks=ranks)
-        except lammps.LammpsError as error:
-            log.write(f"{error}\n")
-            sys.exit(f"{error}")
+    with lammps.scratch_run("dem-scene", run, gas_input.render(box, run), log, ranks) as (work, wall):
         started = time.perf_counter()
         bins = RadialBins.spanning(box.r_I if box.has_intruder else 0.0, box.r0 + box.margin * box.d, box.r_F, D)
         t, sums, out_of_plane = [], [], 0.0
@@ -72,10 +64,7 @@ with open(snakemake.log[0], "w") as log:
             sys.exit(f"DEM scene run {run}: atoms left the plane (|z| or |vz| up to {out_of_plane:.3g})")
         np.savez_compressed(out.sums, t=np.array(t), edges=bins.edges, D=D,
                             **{key: np.array([frame[key] for frame in sums]) for key in sums[0]})
-        start_steps, start = lammps.read_dump(work / f"start.{run}", gas_input.START_COLUMNS)
-        header = ",".join(("step",) + gas_input.START_COLUMNS)
-        rows = np.concatenate([np.repeat(start_steps, start.shape[1])[:, None], start.reshape(-1, start.shape[2])], axis=1)
-        np.savetxt(out.start, rows, delimiter=",", header=header, comments="", fmt="%.17g")
+        lammps.write_start(work / f"start.{run}", gas_input.START_COLUMNS, out.start)
         thermo = lammps.thermo_table((work / f"log.{run}").read_text())
         steps = box.melt_steps + box.run_steps
         facts = {"run": run, "wall_s": wall, "measure_s": measure_s, "lammps_version": lammps.version(),

@@ -29,6 +29,10 @@ K_B_LAMMPS = 1.3806504e-16
 
 INTRUDERS = ("free", "held", "none")
 
+#: Keys of a box that only the drag's runs set (docs/dem-drag.md): the scene's leave them at
+#: their defaults, no force and no series, and its tables do not carry them.
+DRAG_KEYS = ("force_dyn", "series_every_s")
+
 #: The first steps of every run are dumped densely (the rerun check's reference): the melt must be longer.
 START_STEPS = 400
 
@@ -101,6 +105,11 @@ class GasBox:
     sim_time_s : s, inelastic time simulated after the melt.
     measured_from_s : s, measured from this time on (counted from the input's first step).
     frame_every_s : s, simulated time between two frames.
+    force_dyn : dyn, a constant force along +x on the free intruder from the end of the melt on
+        (LAMMPS's ``fix addforce``; the drag's measurement, docs/dem-drag.md). 0: none (the scene's).
+    series_every_s : s between two samples of the free intruder's velocity and the bath's mean
+        velocity (instantaneous values, written from the end of the melt on), or None for none
+        (the scene's). The drag's velocity statistics need it well below m_I / zeta.
     """
 
     D: int
@@ -124,6 +133,8 @@ class GasBox:
     sim_time_s: float = 1.3
     measured_from_s: float = 0.3
     frame_every_s: float = 0.004
+    force_dyn: float = 0.0
+    series_every_s: float | None = None
 
     def __post_init__(self):
         def refuse(key, value, allowed):
@@ -131,8 +142,9 @@ class GasBox:
 
         check_numbers("DEM scene", self,
                       numbers=("phi", "e", "nu", "kn", "friction", "r_F", "rho", "T_set_erg", "thermostat_damp_s",
-                               "margin", "dt_fraction", "melt_s", "sim_time_s", "measured_from_s", "frame_every_s"),
-                      optional=("box_d", "r0_ratio"))
+                               "margin", "dt_fraction", "melt_s", "sim_time_s", "measured_from_s", "frame_every_s",
+                               "force_dyn"),
+                      optional=("box_d", "r0_ratio", "series_every_s"))
         if not isinstance(self.thermostat_zero, bool):
             raise ValueError(f"DEM scene: thermostat_zero = {self.thermostat_zero!r} is not true or false")
         check_numbers("DEM scene", self, integers=("D", "seed"))
@@ -172,6 +184,16 @@ class GasBox:
                    f"{START_STEPS * self.dt:.3g} s")
         if self.frame_every_s < self.dt:
             refuse("frame_every_s", self.frame_every_s, f"at least one timestep, {self.dt:.3g} s")
+        if self.force_dyn != 0 and self.intruder != "free":
+            refuse("force_dyn", self.force_dyn, f"a force acts on a free intruder only (intruder = {self.intruder!r}): "
+                   "force_dyn = 0")
+        if self.series_every_s is not None:
+            if self.intruder != "free":
+                refuse("series_every_s", self.series_every_s,
+                       f"the series samples a free intruder (intruder = {self.intruder!r}): null")
+            if not self.dt <= self.series_every_s <= self.frame_every_s * (1 + 1e-12):
+                refuse("series_every_s", self.series_every_s,
+                       f"between one timestep, {self.dt:.3g} s, and one frame, {self.frame_every_s:g} s")
         half = self.box_cm / 2.0
         if self.r0 + self.margin * self.d > half * (1 + 1e-12):
             refuse("box_d", self.box_d, f"r0 + margin = {self.r0 + self.margin * self.d:.4g} cm must not pass half "
@@ -294,6 +316,13 @@ class GasBox:
     @property
     def run_steps(self) -> int:
         return self.frame_steps * math.ceil(self.sim_time_s / self.frame_every_s - 1e-9)
+
+    @property
+    def series_steps(self) -> int:
+        """Steps between two samples of the intruder's series: series_every_s in whole steps (>= 1)."""
+        if self.series_every_s is None:
+            return 0
+        return max(1, round(self.series_every_s / self.dt))
 
     @property
     def T_set_K(self) -> float:

@@ -59,21 +59,50 @@ def rise(rows):
             f"the DEM measures: {said(measured)}. The rise velocity grows with φ in the vibrated beds: {said(beds)}.")
 
 
+def gravity(rows):
+    """The intruder under gravity in a fluidised DEM bed: where a same-material intruder goes, whether
+    the measured force is the paper's buoyancy, whether the intruder is at the gas's temperature,
+    and which model each drive needs."""
+    heading = "the-intruder-under-gravity-in-the-dem"
+    bath, vibrated = row(rows, f"{heading}-1"), row(rows, f"{heading}-2")
+    f_b, temperature = row(rows, f"{heading}-6"), row(rows, f"{heading}-7")
+    needs_bath, needs_vibrated = row(rows, f"{heading}-8"), row(rows, f"{heading}-9")
+    grows = row(rows, f"{heading}-3")
+    return ("under gravity, in a fluidised bed simulated grain by grain: a large same-material intruder rises, with a bath "
+            f"driving the grains: {said(bath)}; over a vibrated floor: {said(vibrated)}; released, it rises faster the "
+            f"larger it is: {said(grows)}; the measured force on it, less "
+            f"Archimedes', is the paper's buoyancy f_b: {said(f_b)}; it is at the gas's temperature: {said(temperature)}; "
+            f"a model of the ladder describes the bath drive: {said(needs_bath)}; the vibrated drive: "
+            f"{said(needs_vibrated)}.")
+
+
+def drag(rows):
+    """The drag on the intruder in the paper's own scene: whether it is linear, whether it is Eq. (drag)'s
+    6πμr_I, whether it grows as r_I, and whether t0 φ^(D−1) is the rise's time scale."""
+    heading = "the-drag-in-the-dem"
+    linear, stokes = row(rows, f"{heading}-1"), row(rows, f"{heading}-2")
+    exponent, time = row(rows, f"{heading}-4"), row(rows, f"{heading}-5")
+    return ("in the paper's own scene with a constant force on the intruder, the drag is linear in its velocity: "
+            f"{said(linear)}; it is Eq. (drag)'s 6πμr_I with Appendix A's μ: {said(stokes)}; it grows as r_I: "
+            f"{said(exponent)}; t0 φ^(D−1) is the time scale of the rise: {said(time)}.")
+
+
 # The DEM stages that measure the forces of (Eqmov) themselves: (the force, the function that says
 # what its claims rows find; None while the stage is being built).
 FORCE_STAGES = [
-    ("the buoyancy on an intruder under gravity in a fluidised bed", None),
-    ("the drag on the intruder in the paper's scene", None),
+    ("the buoyancy on an intruder under gravity in a fluidised bed", gravity),
+    ("the drag on the intruder in the paper's scene", drag),
 ]
 
 
 def forces(rows):
     """What the DEM measured of the forces themselves, and which are not yet measured."""
     done = [function(rows) for _, function in FORCE_STAGES if function is not None]
+    done = done[:1] + [sentence[0].upper() + sentence[1:] for sentence in done[1:]]  # each after a full stop
     missing = [force for force, function in FORCE_STAGES if function is None]
     line = "- **The forces themselves**: " + " ".join(done)
     if missing:
-        line += (" " if done else "") + "not yet measured in the DEM: " + " and ".join(missing) + "."
+        line += (" Not yet" if done else "not yet") + " measured in the DEM: " + " and ".join(missing) + "."
     return line
 
 

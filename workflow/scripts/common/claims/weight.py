@@ -21,6 +21,7 @@ from brazilnut.threshold import apparent_threshold
 
 from ..markdown import cell, fmt, phi_list, table_header
 from . import glance
+from .dem_drag import claim_measured_drag
 from .verdicts import CONTRADICTED, DEPENDS, SUPPORTED, combine
 
 HEADING = "## With the intruder's weight"
@@ -302,6 +303,9 @@ def section(tables, block, quotes):
             claim_no_threshold(table, fmt)]
     if "model_ladder" in tables:  # the ladder of models against the DEM (docs/model-ladder.md)
         rows.append(claim_deficit_sinks(table, tables["model_ladder"], float(block["dem_scene_se"]), fmt))
+    drag = claim_measured_drag(tables, fmt)  # the drag measured in the DEM's scene (docs/dem-drag.md)
+    if drag is not None:
+        rows.append(drag)
     if "weight" not in tables:
         return []
     out = ["", HEADING, "",
@@ -312,9 +316,15 @@ def section(tables, block, quotes):
            "its scenes.", "",
            *table_header("#", "Claim (the paper's words)", "Criterion", "Computed, printed C(ν)", "Computed, corrected C(ν)",
                          "Verdict", "Figure")]
-    for i, (id, crit, cols, _, (word, detail), deciding, *short) in enumerate(rows, 1):
+    for i, (id, crit, cols, _, (word, detail), deciding, *rest) in enumerate(rows, 1):
         words = f"“{quotes[id]['quote']}” ({quotes[id]['section']})"
+        claim, points, doc = (rest[0] if rest else SHORT[id]), (rest[1] if len(rest) > 1 else None), None
+        if points:  # a row over many scenes: its cells hold the deciding scene, its points table every scene
+            a = glance.anchor(HEADING, i)
+            cols = {form: lines + [glance.points_link(a, "every scene")] for form, lines in cols.items()}
+            doc = glance.points_document(f"With the intruder's weight, row {i}: {claim}",
+                                         [f"Criterion: {crit}."], points)
         out.append(glance.row(HEADING, i, [cell([words]), cell([crit]), cell(cols["printed"]), cell(cols["corrected"]),
-                                           glance.verdict_cell(word, detail), "weight"], (short or [SHORT[id]])[0],
-                              word, deciding))
+                                           glance.verdict_cell(word, detail), "weight"], claim,
+                              word, deciding, points=doc))
     return out

@@ -6,11 +6,13 @@ wheel's MPI library itself); ``mpiexec`` from the ``mpich`` wheel runs it on sev
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -58,6 +60,23 @@ def run(input_path: Path, log, ranks: int = 1) -> float:
         message = errors[0] if errors else f"lmp exited with code {proc.returncode}"
         raise LammpsError(f"LAMMPS failed on {input_path}: {message}")
     return wall
+
+
+@contextlib.contextmanager
+def scratch_run(prefix: str, name: str, script: str, log, ranks: int = 1):
+    """Run the LAMMPS input ``script`` as in.<name> in a scratch directory of its own and yield
+    (that directory, LAMMPS's wall time in seconds) while its outputs are read; the directory is
+    removed afterwards. A LAMMPS failure is written to ``log`` and ends the job with its message
+    (the run's outputs are then never half-written)."""
+    with tempfile.TemporaryDirectory(prefix=f"{prefix}-{name}-") as scratch:
+        work = Path(scratch)
+        (work / f"in.{name}").write_text(script)
+        try:
+            wall = run(work / f"in.{name}", log, ranks=ranks)
+        except LammpsError as error:
+            log.write(f"{error}\n")
+            sys.exit(f"{error}")
+        yield work, wall
 
 
 def version() -> str:
@@ -143,3 +162,11 @@ def iter_dump(path: Path, columns: tuple[str, ...]):
             if data.size != count * len(columns):
                 raise ValueError(f"{path}: truncated frame at step {step} (the run was interrupted?)")
             yield step, data.reshape(count, len(columns))
+
+
+def write_start(dump_path: Path, columns: tuple[str, ...], csv_path: Path) -> None:
+    """A run's first steps (a ``dump custom`` of a few atoms, the rerun check's reference) as a CSV:
+    one row per atom and step, its step first, every number to 17 digits."""
+    steps, start = read_dump(dump_path, columns)
+    rows = np.concatenate([np.repeat(steps, start.shape[1])[:, None], start.reshape(-1, start.shape[2])], axis=1)
+    np.savetxt(csv_path, rows, delimiter=",", header=",".join(("step",) + tuple(columns)), comments="", fmt="%.17g")

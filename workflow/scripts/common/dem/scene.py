@@ -102,13 +102,38 @@ def publish_run_files(paths, folder, runs, prefix="", suffix="") -> None:
             path.unlink()
 
 
-def publish(runs_csv, profiles_csv, relaxation_csv, inputs, starts, data_dir) -> None:
-    """Write the sweep's tables into data/dem/scene/ and add the new runs' inputs and starts;
-    the files of a run the tables no longer hold (one the config stopped asking for) go."""
+def publish_tables(runs_csv, tables: dict, inputs, starts, data_dir) -> None:
+    """Write a sweep's tables into ``data_dir`` (runs.csv and each of ``tables``, name -> path of
+    data_dir/name.csv) and add the new runs' inputs and starts; the files of a run the tables no
+    longer hold (one the config stopped asking for) go. runs.csv is written last: its presence
+    means the rest is there."""
     data_dir = Path(data_dir)
+    data_dir.mkdir(parents=True, exist_ok=True)
     runs = set(pd.read_csv(runs_csv)["run"])
     publish_run_files(inputs, data_dir / "inputs", runs, prefix="in.")
     publish_run_files(starts, data_dir / "starts", runs, suffix=".start.csv")
-    shutil.copyfile(profiles_csv, data_dir / "profiles.csv")
-    shutil.copyfile(relaxation_csv, data_dir / "relaxation.csv")
-    shutil.copyfile(runs_csv, data_dir / "runs.csv")  # last: its presence means the rest is there
+    for name, path in tables.items():
+        shutil.copyfile(path, data_dir / f"{name}.csv")
+    shutil.copyfile(runs_csv, data_dir / "runs.csv")
+
+
+def publish(runs_csv, profiles_csv, relaxation_csv, inputs, starts, data_dir) -> None:
+    """Write the scene's tables into data/dem/scene/ (:func:`publish_tables`)."""
+    publish_tables(runs_csv, {"profiles": profiles_csv, "relaxation": relaxation_csv}, inputs, starts, data_dir)
+
+
+def collect_tables(names, new: dict, committed, keep, order) -> dict:
+    """A sweep's tables: for each of ``names``, the committed table's rows of the runs in ``keep``
+    (committed: paths named NAME.csv) and the new runs' tables (new[name]: their paths), in the
+    sweep's ``order`` (run names). Returns name -> table (empty parts dropped)."""
+    keep, rank = set(keep), {r: i for i, r in enumerate(order)}
+    old = {Path(path).name.removesuffix(".csv"): pd.read_csv(path) for path in committed}
+    out = {}
+    for name in names:
+        parts = [pd.read_csv(p) for p in new[name]]
+        if name in old:
+            parts.insert(0, old[name][old[name]["run"].isin(keep)])
+        filled = [part for part in parts if len(part)]
+        table = pd.concat(filled or parts[:1], ignore_index=True)
+        out[name] = table.iloc[table["run"].map(rank).argsort(kind="stable")]
+    return out

@@ -378,7 +378,9 @@ def judge_column(name: str, old_table: pd.DataFrame, new_table: pd.DataFrame,
     rule = tolerance.rule(name)
     a, b = old_table[name], new_table[name]
     if not (_numeric(a) and _numeric(b)):  # text: a status, a label, a rounding-dependent choice
-        changed = a.astype(str).to_numpy() != b.astype(str).to_numpy()
+        # an empty cell reads as missing, and pandas' text columns keep it missing (never equal to
+        # itself): both sides' empty cells compare as the same empty text
+        changed = a.astype(str).fillna("").to_numpy() != b.astype(str).fillna("").to_numpy()
         count = int(changed.sum())
         if not count:
             return None
