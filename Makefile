@@ -41,7 +41,7 @@ dem-drag: $(STAMP)
 
 # The bed under gravity in the DEM (LAMMPS, hours on one core): stage by stage, each published
 # into data/dem/gravity/ when done; reruns only the runs it lacks (resumes where it stopped).
-GRAVITY_STAGES ?= 1 2 3 4 5
+GRAVITY_STAGES ?= 1 2 3 4 5 6 7
 dem-gravity: $(STAMP)
 	for stage in $(GRAVITY_STAGES); do \
 	  $(BIN)/snakemake --cores 1 --keep-going results/dem_gravity/published_stage$$stage || exit 1; done

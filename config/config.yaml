@@ -536,6 +536,10 @@ dem_gravity:
   seeds: [1]
   close_seeds: [1, 2, 3]   # where the verdict is close: the s nearest s*, and s = 1 where its first seed's z_rel
                            #   was within 5 SE of 0 (phi = 1; at phi >= 2 it was beyond 6 SE, or floor-driven)
+  not_run:                 # runs the engine cannot complete at these contact parameters (docs/dem-gravity.md)
+    2d_vibrated_phi6_s1_e0.85_seed1: >-
+      LAMMPS lost a grain 6.24 s in: the intruder (216 grain masses) came down at 125 cm/s on a grain
+      lying on the floor and, through the Hookean contact at kn, pressed it out through the floor
   analysis:
     se_criterion: 2.0      # verdicts within 2 combined standard errors
     force_margin_d: 1.0    # the intruder's force balance is judged above the floor's reach + r_I + 1 d
@@ -566,8 +570,10 @@ dem_gravity:
       s: {1: [0.55, 0.75, 1.0, 1.25, 1.7], 2: [0.09, 0.13, 0.2, 0.3, 1.0], 3: [0.032, 0.046, 0.07, 0.1, 1.0],
           4: [0.018, 0.026, 0.038, 0.055, 1.0], 6: [0.012, 0.018, 0.027, 0.04, 1.0]}
       close: {1: [1.0, 0.75], 2: [0.2], 3: [0.07], 4: [0.038], 6: [0.027]}  # s = 1 at phi >= 2: one seed resolved it
+      close_added: {4: [0.055]}  # stages 2-3 put s* nearer this s than the short trials' (figures/dem_gravity_sstar.md)
       stage: 2
       close_stage: 3       # the close points' seeds 2 and 3
+      close_added_stage: 4
     2d_vibrated:
       D: 2
       drive: vibrated
@@ -575,17 +581,19 @@ dem_gravity:
       s: {1: [0.4, 0.7, 1.0, 1.4, 2.0], 2: [0.08, 0.12, 0.17, 0.25, 1.0], 3: [0.045, 0.065, 0.09, 0.13, 1.0],
           4: [0.06, 0.09, 0.13, 0.19, 1.0], 6: [0.04, 0.06, 0.09, 0.14, 1.0]}
       close: {1: [1.0, 1.4], 2: [0.17], 3: [0.09], 4: [0.13], 6: [0.09]}
+      close_added: {2: [0.25], 3: [0.065], 4: [0.06], 6: [0.06]}  # the s nearest the s* stages 2-3 measured
       stage: 2
       close_stage: 3
+      close_added_stage: 4
     2d_bath_e0.95:         # less dissipation at two phi: s = 1 and the two s nearest s*
-      {D: 2, drive: bath, e: 0.95, s: {2: [0.13, 0.2, 1.0], 4: [0.026, 0.038, 1.0]}, stage: 4}
+      {D: 2, drive: bath, e: 0.95, s: {2: [0.13, 0.2, 1.0], 4: [0.026, 0.038, 1.0]}, stage: 5}
     2d_vibrated_e0.95:
-      {D: 2, drive: vibrated, e: 0.95, s: {2: [0.12, 0.17, 1.0], 4: [0.09, 0.13, 1.0]}, stage: 4}
+      {D: 2, drive: vibrated, e: 0.95, s: {2: [0.12, 0.17, 1.0], 4: [0.09, 0.13, 1.0]}, stage: 5}
     3d_bath:               # 3D: a column 16 d wide (two phi = 4 intruders), 2500 grains; s = 1 and one light s
-      {D: 3, drive: bath, e: 0.85, s: {2: [0.2, 1.0], 4: [0.1, 1.0]}, stage: 5,
+      {D: 3, drive: bath, e: 0.85, s: {2: [0.2, 1.0], 4: [0.1, 1.0]}, stage: 7,
        keys: {n_grains: 2500, width_d: 16.0, sim_time_s: 6.0}}
     3d_vibrated:           # the 2D scan's state (no 3D scan: its flags say whether it holds)
-      {D: 3, drive: vibrated, e: 0.85, s: {2: [0.2, 1.0], 4: [0.1, 1.0]}, stage: 5,
+      {D: 3, drive: vibrated, e: 0.85, s: {2: [0.2, 1.0], 4: [0.1, 1.0]}, stage: 7,
        keys: {n_grains: 2500, width_d: 16.0, sim_time_s: 6.0}}
   releases:                # each phi: s = 1 held high (it falls), the lightest s held just clear of the floor (it rises)
     2d_bath_heavy:
@@ -603,14 +611,14 @@ dem_gravity:
       {D: 2, drive: vibrated, e: 0.85, stage: 4, keys: {release_s: 0.8},
        at: {1: [{s: 0.4}], 2: [{s: 0.08}], 3: [{s: 0.045}], 4: [{s: 0.06}], 6: [{s: 0.04}]}}
   friction:                # the intruder held at each height (its centre, in d), pushed sideways by 0.05 m_I g
-    2d_bath: {D: 2, drive: bath, e: 0.85, phi: 4.0, s: 1.0, heights_d: [5.0, 12.0, 20.0], keys: {sim_time_s: 6.0}, stage: 4}
+    2d_bath: {D: 2, drive: bath, e: 0.85, phi: 4.0, s: 1.0, heights_d: [5.0, 12.0, 20.0], keys: {sim_time_s: 6.0}, stage: 5}
     2d_vibrated: {D: 2, drive: vibrated, e: 0.85, phi: 4.0, s: 1.0, heights_d: [5.0, 12.0, 20.0], keys: {sim_time_s: 6.0},
-                  stage: 4}
+                  stage: 5}
   variants:                # the convergence study, each changing one key at one point (an intruder off the floor)
-    bath_kn10: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, kn: 5.0e+6, stage: 4}
-    bath_dt_half: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, dt_fraction: 0.025, stage: 4}
-    bath_wide: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, width_d: 80.0, n_grains: 600, stage: 4}
-    bath_slow: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, bath_damp_s: 0.1, stage: 4}
-    vibrated_kn10: {at: {D: 2, drive: vibrated, phi: 3.0, s: 0.13, e: 0.85}, kn: 5.0e+6, stage: 4}
-    vibrated_dt_half: {at: {D: 2, drive: vibrated, phi: 3.0, s: 0.13, e: 0.85}, dt_fraction: 0.025, stage: 4}
-    vibrated_wide: {at: {D: 2, drive: vibrated, phi: 3.0, s: 0.13, e: 0.85}, width_d: 80.0, n_grains: 600, stage: 4}
+    bath_kn10: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, kn: 5.0e+6, stage: 6}
+    bath_dt_half: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, dt_fraction: 0.025, stage: 6}
+    bath_wide: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, width_d: 80.0, n_grains: 600, stage: 6}
+    bath_slow: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, bath_damp_s: 0.1, stage: 6}
+    vibrated_kn10: {at: {D: 2, drive: vibrated, phi: 3.0, s: 0.13, e: 0.85}, kn: 5.0e+6, stage: 6}
+    vibrated_dt_half: {at: {D: 2, drive: vibrated, phi: 3.0, s: 0.13, e: 0.85}, dt_fraction: 0.025, stage: 6}
+    vibrated_wide: {at: {D: 2, drive: vibrated, phi: 3.0, s: 0.13, e: 0.85}, width_d: 80.0, n_grains: 600, stage: 6}

@@ -667,6 +667,10 @@ $defs:
           vibrated: {type: object}
       seeds: {description: "seeds: a non-empty list of distinct positive integers", type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
       close_seeds: {description: "the seeds of the points where the verdict is close", type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}}
+      not_run:
+        description: "runs of the sweep the engine cannot complete at the bed's contact parameters: run name -> why (a non-empty string)"
+        type: object
+        additionalProperties: {type: string, minLength: 1}
       analysis:
         type: object
         additionalProperties: false
@@ -701,6 +705,8 @@ $defs:
             keys: {type: object}
             stage: {type: integer, minimum: 1}
             close_stage: {description: "the stage of the close points' further seeds (default: stage)", type: integer, minimum: 1}
+            close_added: {description: "phi -> the s found nearest s* after close was run, also run with close_seeds", type: object}
+            close_added_stage: {description: "the stage of close_added's further seeds (default: close_stage)", type: integer, minimum: 1}
       releases:
         description: "named groups of release points: D, drive, e, at (phi -> list of {s, hold_d, ...}), keys, stage"
         type: object

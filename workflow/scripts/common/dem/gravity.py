@@ -94,11 +94,19 @@ def sweep(block: dict) -> dict:
                 variant=tag, **{**scan.get("keys", {}), **state})
     for group in block["points"].values():
         close = {phi: [float(s) for s in values] for phi, values in _by_phi(group.get("close")).items()}
+        added = {phi: [float(s) for s in values] for phi, values in _by_phi(group.get("close_added")).items()}
+        first_stage = group.get("stage", 2)
         for phi, svalues in _by_phi(group["s"]).items():
             for s in svalues:
-                chosen = close_seeds if float(s) in close.get(phi, []) else seeds
+                is_close, is_added = float(s) in close.get(phi, []), float(s) in added.get(phi, [])
+                chosen = close_seeds if is_close or is_added else seeds
                 for seed in chosen:  # the close points' further seeds may come in a later stage
-                    stage = group.get("stage", 2) if seed in seeds else group.get("close_stage", group.get("stage", 2))
+                    if seed in seeds:
+                        stage = first_stage
+                    elif is_close:
+                        stage = group.get("close_stage", first_stage)
+                    else:
+                        stage = group.get("close_added_stage", group.get("close_stage", first_stage))
                     add("steady", stage, group["D"], group["drive"], phi, s, group["e"], seed, **group.get("keys", {}))
     for group in (block.get("releases") or {}).values():
         for phi, entries in _by_phi(group["at"]).items():
@@ -115,7 +123,24 @@ def sweep(block: dict) -> dict:
         stage, at = int(changes.pop("stage", 3)), changes.pop("at")
         add("variant", stage, at["D"], at["drive"], at["phi"], at["s"], at["e"], seeds[0], tag=variant,
             variant=variant, **changes)
+    for name in not_run(block, runs):
+        del runs[name]
     return runs
+
+
+def not_run(block: dict, runs: dict | None = None) -> dict:
+    """The block's ``not_run``: runs the sweep asks for that the engine cannot complete at the
+    bed's contact parameters, name -> why (docs/dem-gravity.md). Each must name a run of the sweep
+    and give its reason; the sweep leaves them out, so no stage waits for them."""
+    table = block.get("not_run") or {}
+    if runs is None:
+        runs = sweep({**block, "not_run": {}})
+    for name, why in table.items():
+        if name not in runs:
+            raise ValueError(f"dem_gravity.not_run: {name!r} is not a run of the sweep (one of its run names)")
+        if not isinstance(why, str) or not why.strip():
+            raise ValueError(f"dem_gravity.not_run: {name!r} needs its reason, a non-empty string")
+    return dict(table)
 
 
 # -- the engine's outputs --------------------------------------------------------------------------
