@@ -70,6 +70,18 @@ def test_every_committed_run_is_one_the_config_asks_for_and_the_first_stage_is_c
             assert (pd.isna(got) if value is None else got == value), (row["run"], key)
 
 
+def test_the_committed_stages_are_whole_and_none_is_skipped(engine):
+    """A stage is published only with every run of it and of the stages before it, the runs the
+    block names as not run left out (each with its reason, and none of them committed)."""
+    committed = set(engine["run"])
+    stages = sorted({spec["stage"] for spec in SWEEP.values()})
+    whole = [k for k in stages if {r for r, spec in SWEEP.items() if spec["stage"] == k} <= committed]
+    assert whole == stages[:len(whole)], whole
+    assert all(SWEEP[r]["stage"] in whole for r in committed), sorted(r for r in committed
+                                                                         if SWEEP[r]["stage"] not in whole)
+    assert not set(CONFIG.get("not_run") or {}) & committed
+
+
 def test_every_committed_input_is_the_one_its_bed_renders(engine):
     for run in engine["run"]:
         bed = GravityBed(**SWEEP[run]["bed"])

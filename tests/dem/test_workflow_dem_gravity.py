@@ -46,6 +46,7 @@ def tiny(block):
     block["seeds"] = [1]
     block["close_seeds"] = [1]
     block.pop("scan", None)
+    block.pop("not_run", None)
     block["points"] = {"2d": {"D": 2, "drive": "bath", "e": 0.9, "s": {2: [0.5]}, "stage": 1}}
     block["releases"] = {"2d": {"D": 2, "drive": "bath", "e": 0.9, "at": {2: [{"s": 0.5, "hold_d": 6.0}]}, "stage": 1}}
     block["friction"] = {"2d": {"D": 2, "drive": "vibrated", "e": 0.9, "phi": 2.0, "s": 0.5, "heights_d": [8.0],
@@ -141,3 +142,16 @@ def test_a_tiny_3d_bed_runs_in_lammps_and_every_measurement_is_finite(tmp_path):
     for key in ("z_rel_d", "T_ratio", "nu_bulk", "T_bulk_erg", "T_z_bulk_erg", "collision_time_s"):
         assert np.isfinite(summary[key]), key
     assert np.isfinite(profile["nu"]).all() and (profile["nu"] >= 0).all()
+
+
+@pytest.mark.parametrize("entry, says", [
+    ({"2d_bath_phi9_s1_e0.85_seed1": "a reason"}, "is not a run of the sweep"),
+    ({"2d_grain_phi1": "a reason"}, "is not a run of the sweep"),
+])
+def test_a_not_run_entry_naming_no_run_of_the_sweep_stops_the_workflow(tmp_path, entry, says):
+    tree = copy_workflow(tmp_path / "wf")
+    set_gravity(tree, lambda b: b.setdefault("not_run", {}).update(entry))
+    out = snakemake(tree, "-n", "--cores", "1", "all", check=False)
+    assert out.returncode != 0
+    errors = [ln for ln in out.stderr.splitlines() if ln.startswith("Config error")]
+    assert len(errors) == 1 and "not_run" in errors[0] and says in errors[0], out.stderr[-2000:]

@@ -7,7 +7,11 @@ sys.path.insert(0, str(Path(workflow.basedir, "workflow/scripts")))
 from common.dem.gravity import sweep as gravity_sweep  # noqa: E402
 
 GRAVITY = config["dem_gravity"]
-GRAVITY_RUNS = gravity_sweep(GRAVITY)
+try:
+    GRAVITY_RUNS = gravity_sweep(GRAVITY)
+except ValueError as _error:  # a not_run entry naming no run of the sweep, or without its reason
+    print(f"Config error: {_error}.", file=sys.stderr)
+    sys.exit(1)
 GRAVITY_DATA = "data/dem/gravity"
 
 
