@@ -318,7 +318,7 @@ dem_gravity:
   numbers:
     rtol: 1.0e-8
     why: >
-      the models at the DEM's measured gas (common/confront/gravity.py): the hydrostatic models'
+      the models at the DEM's measured gas (common/confront/gravity_scene.py): the hydrostatic models'
       z_rel integrates exp over the gas's bins, the vibrated drive's T_I/T is a brentq root to
       1e-14, and the enskog force differentiates chi_IF by a central difference of step 1e-6 nu,
       which turns rounding of 1e-16 into 1e-10 relative; 1e-8 is a hundred times that and a million
@@ -370,7 +370,7 @@ dem_gravity_sstar:
     rtol: 1.0e-8
     why: >
       each model's s* in the DEM's measured gas: the root in s of its z_rel by brentq to 1e-10
-      relative (common/confront/gravity.py, S_STAR_XTOL), whose iterations a CPU's rounding can
+      relative (common/confront/gravity_scene.py, S_STAR_XTOL), whose iterations a CPU's rounding can
       end one step apart (up to the xtol), with the enskog force's 1e-10 relative rounding
       (dem_gravity); 1e-8 is a hundred times both and far below the DEM's s* errors (~10 %). The
       DEM's s* and its error are figures/dem_gravity_measured_sstar.csv's, copied.

@@ -1,5 +1,5 @@
 """The confrontation of the intruder-under-gravity models with the bed under gravity
-(workflow/scripts/common/confront/gravity.py), piece by piece against hand cases, then the
+(workflow/scripts/common/confront/gravity_scene.py and gravity.py), piece by piece against hand cases, then the
 committed tables against what must hold in them.
 
 Hand cases: the excluded volume's slice weights (their moments against the disk's and the ball's),
@@ -21,6 +21,7 @@ from scipy.integrate import quad
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 from common.confront import gravity as cg  # noqa: E402
+from common.confront import gravity_scene as gs  # noqa: E402
 
 from brazilnut import intruder as bi  # noqa: E402
 from brazilnut.scene import grain_mass, number_density  # noqa: E402
@@ -36,7 +37,7 @@ def test_the_kernel_is_the_balls_measure_in_each_bin_normalised_and_symmetric(D,
     # each weight against quad of the slice's measure (the chord 2 sqrt(sigma^2 - x^2) in 2D, the
     # disk pi (sigma^2 - x^2) in 3D) over its bin, over the ball's whole measure (pi sigma^2, 4/3 pi sigma^3)
     sigma, h = (phi + 1) * R_F, D_GRAIN / 2
-    w = cg.excluded_volume_kernel(D, sigma, h)
+    w = gs.excluded_volume_kernel(D, sigma, h)
     K = len(w) // 2
     slice_ = (lambda x: 2 * math.sqrt(max(sigma**2 - x**2, 0.0))) if D == 2 else (lambda x: math.pi * (sigma**2 - x**2))
     whole = math.pi * sigma**2 if D == 2 else 4 / 3 * math.pi * sigma**3
@@ -51,11 +52,11 @@ def test_the_kernel_is_the_balls_measure_in_each_bin_normalised_and_symmetric(D,
 def test_the_volume_average_keeps_a_linear_profile_down_to_the_floor_and_a_constant_everywhere():
     # the ball's weights are symmetric, and below the first bin the profile goes on as its lowest
     # bins' straight line: a linear profile is its own average but in the top K bins (carried flat)
-    kernel = cg.excluded_volume_kernel(2, 5 * R_F, D_GRAIN / 2)
+    kernel = gs.excluded_volume_kernel(2, 5 * R_F, D_GRAIN / 2)
     K = len(kernel) // 2
     z = np.linspace(0.0, 3.0, 61)
-    np.testing.assert_allclose(cg.volume_average(3.0 - 0.7 * z, kernel)[:-K], (3.0 - 0.7 * z)[:-K], rtol=1e-13)
-    np.testing.assert_allclose(cg.volume_average(np.full(61, 2.5), kernel), 2.5, rtol=1e-14)
+    np.testing.assert_allclose(gs.volume_average(3.0 - 0.7 * z, kernel)[:-K], (3.0 - 0.7 * z)[:-K], rtol=1e-13)
+    np.testing.assert_allclose(gs.volume_average(np.full(61, 2.5), kernel), 2.5, rtol=1e-14)
 
 
 # ------------------------------------------------------------------ the gas at the floor
@@ -66,7 +67,7 @@ def test_below_the_floors_layering_the_gas_is_the_fluid_above_carried_down():
     nu = 0.3 * np.exp(-z / H)
     layered = np.where(z < z_b, nu * np.where(np.arange(len(z)) % 2, 2.0, 0.5), nu)
     T = 1.2 + 0.1 * z
-    nu_out, T_out = cg.floor_gas(z, layered, np.where(z < z_b, 5.0, T), z_b, D_GRAIN)
+    nu_out, T_out = gs.floor_gas(z, layered, np.where(z < z_b, 5.0, T), z_b, D_GRAIN)
     np.testing.assert_allclose(nu_out, nu, rtol=1e-12)  # ln nu is a line: its fit is exact
     np.testing.assert_allclose(T_out, T, rtol=1e-12)
 
@@ -76,32 +77,32 @@ def test_below_the_floors_layering_the_pressure_is_the_weight_of_the_gas_above()
     z = np.arange(0.025, 3.0, 0.05)
     weight = 100.0 * np.exp(-z / 0.9)
     p_zz = np.where(z < 0.3, 10.0 * z, weight + 3.0)  # the ceiling's push: a constant on top
-    out = cg.floor_pressure(z, p_zz, weight, 0.3)
+    out = gs.floor_pressure(z, p_zz, weight, 0.3)
     np.testing.assert_allclose(out, weight + 3.0, rtol=1e-13)
 
 
 # ------------------------------------------------------------------ the mean velocity over a window
 def test_the_window_velocity_of_a_constant_u_is_u_and_of_a_linear_u_its_closed_form():
     z = np.linspace(1.0, 2.0, 9)
-    assert cg.window_velocity(z, np.full(9, -0.3)) == pytest.approx(-0.3, rel=1e-14)
+    assert gs.window_velocity(z, np.full(9, -0.3)) == pytest.approx(-0.3, rel=1e-14)
     # u = a + b z > 0: time = ln(u1/u0)/b, mean velocity = b (z1 - z0) / ln(u1/u0); the trapezoid
     # rule on 9 nodes of 1/u (a convex function) is within 1e-3 relative here
     u = 0.5 + 0.4 * z
     exact = 0.4 * 1.0 / math.log(u[-1] / u[0])
-    assert cg.window_velocity(z, u) == pytest.approx(exact, rel=1e-3)
+    assert gs.window_velocity(z, u) == pytest.approx(exact, rel=1e-3)
     # a window walked downward gives the same speed, of the same sign as u
-    assert cg.window_velocity(z[::-1], u[::-1]) == pytest.approx(exact, rel=1e-3)
+    assert gs.window_velocity(z[::-1], u[::-1]) == pytest.approx(exact, rel=1e-3)
 
 
 def test_a_velocity_that_changes_sign_in_the_window_stops_the_intruder_there():
     z = np.linspace(0.0, 1.0, 9)
-    assert cg.window_velocity(z, 0.5 - z) == 0.0
-    assert math.isnan(cg.window_velocity(z, np.r_[np.full(8, 0.1), np.nan]))
+    assert gs.window_velocity(z, 0.5 - z) == 0.0
+    assert math.isnan(gs.window_velocity(z, np.r_[np.full(8, 0.1), np.nan]))
 
 
 def test_the_release_window_is_the_stated_fractions_of_the_way_to_the_steady_height():
     r = pd.Series({"window_fractions": "0.2-0.7", "hold_d": 25.0, "z_steady_d": 5.0})
-    lo, hi = cg.release_window(r, D_GRAIN)
+    lo, hi = gs.release_window(r, D_GRAIN)
     assert (lo, hi) == (pytest.approx((25 - 0.2 * 20) * D_GRAIN), pytest.approx((25 - 0.7 * 20) * D_GRAIN))
 
 
@@ -133,7 +134,7 @@ def run_row(phi, s, e=1.0, drive="bath", z_F=1.0, nu_at=0.2, reach=0.0):
 
 def test_the_gas_profile_starts_above_the_floor_and_ends_where_the_gas_does():
     prof, _, z_F = atmosphere()
-    gas = cg.gas_profile(prof, run_row(4.0, 0.05, z_F=z_F))
+    gas = gs.gas_profile(prof, run_row(4.0, 0.05, z_F=z_F))
     # the gas ends below a thousandth of its largest packing (nu0 exp(-z/H) is monotonic: one cut)
     kept = prof[(prof["z_cm"] > 0) & (prof["nu"] >= 1e-3 * prof["nu"].max())]
     np.testing.assert_array_equal(gas.z, kept["z_cm"].to_numpy())
@@ -141,7 +142,7 @@ def test_the_gas_profile_starts_above_the_floor_and_ends_where_the_gas_does():
     # a bin without a temperature (no grain passed) ends it there, though grains are found above
     holed = prof.copy()
     holed.loc[holed.index[40], "T_z_erg"] = np.nan
-    assert cg.gas_profile(holed, run_row(4.0, 0.05, z_F=z_F)).z[-1] == pytest.approx(holed["z_cm"].iloc[39])
+    assert gs.gas_profile(holed, run_row(4.0, 0.05, z_F=z_F)).z[-1] == pytest.approx(holed["z_cm"].iloc[39])
 
 
 def archimedes_error(phi, s, h):
@@ -153,10 +154,10 @@ def archimedes_error(phi, s, h):
     T = 1.3
     prof, H, z_F = atmosphere(T=T, bins=int(round(400 * (D_GRAIN / 2) / h)), h=h)
     run = run_row(phi, s, z_F=z_F, reach=1.0)
-    gas = cg.gas_profile(prof, run)
-    scene = cg.intruder_scene(run, prof, gas)
+    gas = gs.gas_profile(prof, run)
+    scene = gs.intruder_scene(run, prof, gas)
     sigma = (phi + 1) * R_F
-    w = cg.excluded_volume_kernel(2, sigma, h)
+    w = gs.excluded_volume_kernel(2, sigma, h)
     k = np.arange(len(w)) - len(w) // 2
     c = float(w @ np.exp(-k * h / H))
     m_I = s * phi**3 * float(grain_mass(R_F, RHO))
@@ -170,7 +171,7 @@ def archimedes_error(phi, s, h):
     assert logP(hi) - ref < math.log(1e-6), "the intruder reaches the padded top"  # its share there moves z_rel < 1e-4 d
     Z = quad(lambda z: math.exp(logP(z) - ref), lo, gas.z[-1], limit=400)[0]
     mean = quad(lambda z: z * math.exp(logP(z) - ref), lo, gas.z[-1], limit=400)[0] / Z
-    return cg.relative_height_d(scene, gas, "archimedes") - (mean - z_F) / D_GRAIN
+    return gs.relative_height_d(scene, gas, "archimedes") - (mean - z_F) / D_GRAIN
 
 
 @pytest.mark.parametrize("phi, s", [(4.0, 0.05), (4.0, 0.08), (2.0, 0.5), (6.0, 0.03), (3.0, 0.15)])
@@ -185,7 +186,7 @@ def test_archimedes_z_rel_in_an_ideal_atmosphere_converges_to_the_closed_form_as
 def test_at_e_1_the_intruders_own_temperature_is_the_gas_and_nonequipartition_is_archimedes():
     prof, _, z_F = atmosphere()
     run = run_row(4.0, 0.1, e=1.0, z_F=z_F)
-    out = cg.predict_run(run, prof, with_threshold=False)
+    out = gs.predict_run(run, prof, with_threshold=False)
     assert out["nonequipartition"]["T_ratio"] == 1.0
     assert out["nonequipartition"]["z_rel_d"] == out["archimedes"]["z_rel_d"]
 
@@ -193,19 +194,19 @@ def test_at_e_1_the_intruders_own_temperature_is_the_gas_and_nonequipartition_is
 def test_a_heavy_intruder_sinks_and_a_light_one_rises_in_every_hydrostatic_model():
     prof, _, z_F = atmosphere()
     for s, sign in ((1.0, -1), (0.01, 1)):
-        out = cg.predict_run(run_row(4.0, s, e=0.9, z_F=z_F), prof, with_threshold=False)
-        assert all(out[m]["sign"] == sign for m in cg.HYDROSTATIC), (s, out)
+        out = gs.predict_run(run_row(4.0, s, e=0.9, z_F=z_F), prof, with_threshold=False)
+        assert all(out[m]["sign"] == sign for m in gs.HYDROSTATIC), (s, out)
 
 
 def test_the_profile_threshold_is_where_the_models_z_rel_changes_sign():
     prof, _, z_F = atmosphere()
     run = run_row(4.0, 0.1, z_F=z_F)
-    gas = cg.gas_profile(prof, run)
-    scene = cg.intruder_scene(run, prof, gas)
-    s_star = cg.profile_threshold(scene, gas, "archimedes")
+    gas = gs.gas_profile(prof, run)
+    scene = gs.intruder_scene(run, prof, gas)
+    s_star = gs.profile_threshold(scene, gas, "archimedes")
     assert 1e-3 < s_star < 1e3
-    assert cg.relative_height_d(scene, gas, "archimedes", s_star * 0.97) > 0
-    assert cg.relative_height_d(scene, gas, "archimedes", s_star * 1.03) < 0
+    assert gs.relative_height_d(scene, gas, "archimedes", s_star * 0.97) > 0
+    assert gs.relative_height_d(scene, gas, "archimedes", s_star * 1.03) < 0
 
 
 # ------------------------------------------------------------------ the friction
@@ -216,9 +217,9 @@ def test_the_enskog_rate_shape_scales_with_n_sqrt_T_and_one_plus_e():
     from brazilnut import kinetic
 
     chi = lambda nu: float(kinetic.intruder_contact_value(2, nu, 4.0))
-    assert cg.enskog_rate_shape(replace(base, T_erg=4.0)) / cg.enskog_rate_shape(base) == pytest.approx(2.0, rel=1e-14)
-    assert cg.enskog_rate_shape(replace(base, e=1.0)) / cg.enskog_rate_shape(base) == pytest.approx(2.0 / 1.8, rel=1e-14)
-    ratio = cg.enskog_rate_shape(replace(base, nu=0.1)) / cg.enskog_rate_shape(base)
+    assert gs.enskog_rate_shape(replace(base, T_erg=4.0)) / gs.enskog_rate_shape(base) == pytest.approx(2.0, rel=1e-14)
+    assert gs.enskog_rate_shape(replace(base, e=1.0)) / gs.enskog_rate_shape(base) == pytest.approx(2.0 / 1.8, rel=1e-14)
+    ratio = gs.enskog_rate_shape(replace(base, nu=0.1)) / gs.enskog_rate_shape(base)
     assert ratio == pytest.approx(0.5 * chi(0.1) / chi(0.2), rel=1e-14)
 
 
@@ -227,10 +228,10 @@ def group_tables(signs, z_rel, z_err, s_star_dem=math.nan, s_star_err=math.nan, 
     n = len(z_rel)
     table = pd.DataFrame({"D": 2, "drive": "bath", "phi": 4.0, "e": 0.85, "s": np.geomspace(0.01, 1, n),
                           "judged": judged if judged is not None else [True] * n, "z_rel_d": z_rel, "z_rel_err_d": z_err,
-                          **{f"sign_{m}": signs[m] for m in cg.MODELS}})
+                          **{f"sign_{m}": signs[m] for m in gs.MODELS}})
     sstar = pd.DataFrame([{"D": 2, "drive": "bath", "phi": 4.0, "e": 0.85, "s_values": n, "bracket": "",
                            "s_star_dem": s_star_dem, "s_star_dem_err": s_star_err,
-                           **{f"s_star_{m}": (s_stars or {}).get(m, math.nan) for m in cg.MODELS}}])
+                           **{f"s_star_{m}": (s_stars or {}).get(m, math.nan) for m in gs.MODELS}}])
     return table, sstar
 
 
@@ -245,7 +246,7 @@ def test_the_least_model_is_the_first_that_gets_every_sign_and_s_star():
 
 
 def test_a_group_only_the_enskog_rung_describes_has_no_least_of_the_librarys_four():
-    signs = {m: [1, -1] for m in cg.MODELS}
+    signs = {m: [1, -1] for m in gs.MODELS}
     table, sstar = group_tables(signs, [3.0, -4.0], [0.5, 0.5], s_star_dem=0.1, s_star_err=0.01,
                                 s_stars={"weight": 0.5, "archimedes": 0.3, "nonequipartition": 0.2, "enskog": 0.105})
     out = cg.least_models(table, sstar, 2.0).iloc[0]
@@ -253,7 +254,7 @@ def test_a_group_only_the_enskog_rung_describes_has_no_least_of_the_librarys_fou
 
 
 def test_a_group_without_a_judged_point_is_not_judged_and_says_why():
-    signs = {m: [1] for m in cg.MODELS}
+    signs = {m: [1] for m in gs.MODELS}
     table, sstar = group_tables(signs, [3.0], [0.5], judged=[False])
     out = cg.least_models(table, sstar, 2.0).iloc[0]
     assert out["least"] == "" and "no judged point" in out["least_note"]
@@ -272,7 +273,7 @@ def committed():
 
 def test_the_committed_table_carries_the_dems_measured_points_unchanged(committed):
     table, measured = committed
-    both = table.merge(measured, on=cg.POINT, suffixes=("", "_measured"))
+    both = table.merge(measured, on=gs.POINT, suffixes=("", "_measured"))
     assert len(both) == len(table) == len(measured)
     for col in ("z_rel_d", "z_rel_err_d", "T_ratio", "T_ratio_err", "nu_at_intruder", "u_s", "u_s_err"):
         np.testing.assert_array_equal(both[col].to_numpy(float), both[f"{col}_measured"].to_numpy(float), err_msg=col)
@@ -290,7 +291,7 @@ def test_in_the_committed_table_nonequipartition_is_archimedes_at_e_1_and_the_ba
 
 def test_the_committed_signs_are_those_of_the_models_z_rel_and_the_papers_is_up(committed):
     table, _ = committed
-    for m in cg.HYDROSTATIC:
+    for m in gs.HYDROSTATIC:
         np.testing.assert_array_equal(table[f"sign_{m}"], np.sign(table[f"z_rel_d_{m}"]).astype(int))
     assert (table.loc[table["e"] < 1, "sign_paper"] == 1).all()
     assert (table.loc[table["e"] == 1, "sign_paper"] == 0).all()

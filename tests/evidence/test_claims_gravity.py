@@ -16,7 +16,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 from common.claims import dem_gravity as cgv  # noqa: E402
 from common.claims.verdicts import CONTRADICTED, DEPENDS, NOT_RESOLVED, SUPPORTED, UNTESTABLE  # noqa: E402
-from common.confront.gravity import MODELS  # noqa: E402
+from common.confront.gravity_scene import MODELS  # noqa: E402
 
 K = 2.0
 QUOTES = {f["id"]: f for f in yaml.safe_load((ROOT / "data" / "paper_claims.yaml").read_text())["facts"]}

@@ -236,9 +236,11 @@ rule tabulate_claims:
         **({"cooling": "figures/cooling.csv"} if "dem_cooling" in config else {}),
         # the section "The drag in the DEM" and its row of the weight's, when the config has the block dem_drag:
         **({"dem_drag": "figures/dem_drag.csv"} if "dem_drag" in config else {}),
-        # the section "The intruder under gravity in the DEM" (common/confront/gravity.py's tables)
+        # the section "The intruder under gravity in the DEM" (common/confront/gravity.py's tables, on
+        # gravity_scene.py's models)
         **({"dem_gravity": "figures/dem_gravity.csv", "dem_gravity_sstar": "figures/dem_gravity_sstar.csv",
-            "gravity_module": "workflow/scripts/common/confront/gravity.py"} if GRAVITY_CLAIMS else {}),
+            "gravity_module": ["workflow/scripts/common/confront/gravity_scene.py",
+                               "workflow/scripts/common/confront/gravity.py"]} if GRAVITY_CLAIMS else {}),
     output:
         claims=report("figures/claims.md", caption="../report/claims.rst", category="Evidence"),
         # the per-point tables the rows link, and the glance table for the report's front page

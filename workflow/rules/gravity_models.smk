@@ -4,7 +4,9 @@
 # Committed data only (data/dem/gravity/, the measured points figures/dem_gravity_measured*.csv),
 # so `all` never runs the engine. Included by the Snakefile with the block `dem_gravity:`.
 
-GRAVITY_MODELS_MODULE = "workflow/scripts/common/confront/gravity.py"
+# The models at one run's measured scene, and the points, the groups and the figure's tables built on them.
+GRAVITY_MODELS_MODULE = ["workflow/scripts/common/confront/gravity_scene.py",
+                         "workflow/scripts/common/confront/gravity.py"]
 
 
 rule evaluate_dem_gravity:

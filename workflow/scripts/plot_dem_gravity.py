@@ -9,7 +9,7 @@ in black (errors: 2 SE), the models in colour. A panel whose data are not commit
 import numpy as np
 from matplotlib.lines import Line2D
 
-from common.confront.gravity import DESCRIPTION, HYDROSTATIC, MODELS
+from common.confront.gravity_scene import DESCRIPTION, HYDROSTATIC, MODELS
 from common.legibility import place_legend
 from common.plotting import log_axis, save_figure, start_figure
 from common.tables import log_to, read_csv

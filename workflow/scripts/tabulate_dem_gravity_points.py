@@ -3,7 +3,8 @@ numbers at its runs' scenes, from figures/dem_gravity.csv (common/confront/gravi
 
 from pathlib import Path
 
-from common.confront.gravity import HYDROSTATIC, MODELS, sign_symbol
+from common.confront.gravity import sign_symbol
+from common.confront.gravity_scene import HYDROSTATIC, MODELS
 from common.dem.gravity_points import maybe
 from common.markdown import document, fmt
 from common.tables import log_to, read_csv

@@ -3,7 +3,7 @@ model that gets the sign at every s and s* within the criterion's SE, from figur
 
 from pathlib import Path
 
-from common.confront.gravity import LIBRARY_MODELS, MODELS
+from common.confront.gravity_scene import LIBRARY_MODELS, MODELS
 from common.dem.gravity_points import maybe
 from common.markdown import document, fmt
 from common.tables import log_to, read_csv

@@ -22,7 +22,8 @@ import math
 import numpy as np
 import pandas as pd
 
-from ..confront.gravity import DESCRIPTION, MODELS, sign_symbol
+from ..confront.gravity import sign_symbol
+from ..confront.gravity_scene import DESCRIPTION, MODELS
 from ..markdown import cell, fmt, phi_list, quoted, table_header
 from . import glance
 from .dem_scene import _weighted_slope  # weights 1/se^2, NaN below 3 points
