@@ -6,6 +6,8 @@ each drive (e, f); u_s against phi at s = 1 (g) and at the light s (h), Fig. 5 i
 in black (errors: 2 SE), the models in colour. A panel whose data are not committed yet says so."""
 
 
+import math
+
 import numpy as np
 from matplotlib.lines import Line2D
 
@@ -81,17 +83,33 @@ else:
     note(a, "no judged point committed yet")
     a.set_title("(a) the intruder's P(z) and the gas's ν(z)")
 
-# (b) F_c(z)/(m_I g): the run whose intruder spends most time above the floor's reach
+# (b) F_c(z)/(m_I g): of the points at Fig. 5's e whose intruder is above the floor's reach most of
+# the time, the one whose measured force is the least noisy (the median SE of its visited bins)
+SEEN = 0.002  # bins the intruder visits at least 0.2 % of the time per d
+
+
+def force_noise(point) -> float:
+    prof = where(forces, drive=point["drive"], e=float(point["e"]), phi=float(point["phi"]), s=float(point["s"]))
+    seen = prof["P_coarse"].to_numpy(float) * 2 * float(point["r_F"]) > SEEN
+    err = prof["F_c_coarse_err"].to_numpy(float)[seen]
+    err = err[np.isfinite(err)]
+    return float(np.median(err)) if len(err) >= 3 else math.inf
+
+
 best = judged[judged["phi"] > 1] if (judged["phi"] > 1).any() else judged
 if len(best):
-    best = best.assign(other_e=~np.isclose(best["e"], 0.85))  # Fig. 5's e first
-    pt = best.sort_values(["other_e", "above_share"], ascending=[True, False]).iloc[0]
+    fig5 = best[np.isclose(best["e"], 0.85)]
+    best = fig5 if len(fig5) else best
+    above = best[best["above_share"] > 0.5]
+    best = above if len(above) else best
+    best = best.assign(noise=[force_noise(r) for _, r in best.iterrows()])
+    pt = best.sort_values(["noise", "above_share"], ascending=[True, False]).iloc[0]
     prof = where(forces, drive=pt["drive"], e=float(pt["e"]), phi=float(pt["phi"]), s=float(pt["s"]))
     d = 2 * float(pt["r_F"])
     coarse = prof[np.isfinite(prof["F_c_coarse"].to_numpy(float))]
     fine = prof[np.isfinite(prof["nu"].to_numpy(float))]
     zc = coarse["z_cm"].to_numpy(float) / d
-    seen = coarse["P_coarse"].to_numpy(float) * d > 0.002  # bins the intruder visits at least 0.2 % of the time per d
+    seen = coarse["P_coarse"].to_numpy(float) * d > SEEN
     b.errorbar(zc[seen], coarse["F_c_coarse"].to_numpy(float)[seen], yerr=K * coarse["F_c_coarse_err"].to_numpy(float)[seen],
                color="k", marker="o", markersize=3.5, linestyle="none", capsize=2, label="DEM, momentum balance")
     lam = seen & np.isfinite(coarse["F_c_lammps_coarse"].to_numpy(float))
