@@ -604,8 +604,9 @@ dem_gravity:
       {D: 2, drive: vibrated, e: 0.85, stage: 3, keys: {release_s: 0.5},
        at: {1: [{s: 1.0, hold_d: 25.0}], 2: [{s: 1.0, hold_d: 25.0}], 3: [{s: 1.0, hold_d: 25.0}],
             4: [{s: 1.0, hold_d: 25.0}], 6: [{s: 1.0, hold_d: 25.0}]}}
-    2d_bath_light:
-      {D: 2, drive: bath, e: 0.85, stage: 4, keys: {release_s: 0.8},
+    2d_bath_light:         # with the bath the light intruders climb at a few cm/s: 0.8 s left them short of their
+                           #   steady height (the late-height check failed at phi = 2, by 15 d); 2 s
+      {D: 2, drive: bath, e: 0.85, stage: 4, keys: {release_s: 2.0},
        at: {1: [{s: 0.55}], 2: [{s: 0.09}], 3: [{s: 0.032}], 4: [{s: 0.018}], 6: [{s: 0.012}]}}
     2d_vibrated_light:
       {D: 2, drive: vibrated, e: 0.85, stage: 4, keys: {release_s: 0.8},
