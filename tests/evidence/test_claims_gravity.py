@@ -84,6 +84,18 @@ def test_u_s_fits_is_judged_in_2d_on_the_shape_against_phi_and_in_3d_on_magnitud
     assert "weight: contradicted" in r3["models"] and r3["word"] == CONTRADICTED  # in 3D the magnitude decides
 
 
+def test_a_model_that_stops_at_the_reference_phi_misses_only_where_the_dem_moves_there():
+    # archimedes' intruder stops inside the window at phi = 4 (u_s = 0): no shape to compare
+    def rows(u_ref, se_ref):
+        return table(*[point(phi=p, s=0.1, u_s=u_ref if p == 4.0 else 2.0 * p, u_s_err=se_ref if p == 4.0 else 0.5,
+                             **{"u_s_archimedes": 0.0 if p == 4.0 else 1.0 * p}) for p in (2.0, 4.0, 6.0)])
+    moving = cgv.u_s_fits(rows(8.0, 0.5), QUOTE, K)
+    assert "archimedes: contradicted" in moving["models"]
+    assert any(line.startswith("archimedes: fits 0 of 1 series") for line in moving["dem"])
+    still = cgv.u_s_fits(rows(0.3, 0.5), QUOTE, K)  # the DEM's u_s at phi = 4 within 2 SE of 0
+    assert "archimedes: not testable here" in still["models"]
+
+
 def test_u_s_fits_without_a_release_is_not_testable_and_says_so():
     r = cgv.u_s_fits(table(point()), QUOTE, K)
     assert r["word"] == UNTESTABLE and "no release" in r["detail"]

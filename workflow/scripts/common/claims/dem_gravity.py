@@ -141,12 +141,16 @@ def rise_grows(table, quote, k):
 def u_s_fits(table, quote, k, reference_phi=4.0):
     """u_s fits the measured values (each model): in 3D the magnitudes; in 2D, where the paper's u_s
     is not a velocity (docs/errata.md, (drag)), every model's shape u_s(phi)/u_s(phi_ref) against the
-    DEM's (the magnitudes of the models with the measured friction are shown, not judged)."""
+    DEM's (the magnitudes of the models with the measured friction are shown, not judged). A model
+    whose u_s at phi_ref is 0 (its intruder stops inside the window) has no shape there: it misses
+    where the DEM's u_s at phi_ref is beyond k SE of 0, and is not judged on that series otherwise.
+    The row's cell has one line per model (its series' count and its largest miss); each series'
+    points are in the points table."""
     pts = _judged(table)
     pts = pts[np.isfinite(pts["u_s"].to_numpy(float))] if len(pts) else pts
     verdicts, lines, per = {}, [], []
     for m in MODELS:
-        words = []
+        words, worst = [], (-math.inf, "")
         for (D, drive, light), part in (pts.assign(light=pts["s"] < 1).groupby(["D", "drive", "light"])
                                         if len(pts) else []):
             part = part.sort_values("phi")
@@ -160,10 +164,17 @@ def u_s_fits(table, quote, k, reference_phi=4.0):
                 if not ref.any() or len(part) < 2:
                     continue
                 i = int(np.flatnonzero(ref)[0])
-                ratio, rse = u / u[i], np.abs(u / u[i]) * np.hypot(se / u, se[i] / u[i])
-                others = np.arange(len(u)) != i
-                off = np.abs(model / model[i] - ratio)[others] / rse[others]
                 what = f"shape u_s/u_s(φ = {fmt(reference_phi)})"
+                if model[i] == 0.0:  # the model's intruder stops inside the window at phi_ref
+                    off_ref = abs(u[i]) / se[i]
+                    if off_ref <= k:
+                        continue
+                    off = np.array([off_ref])
+                    what = f"stops at φ = {fmt(reference_phi)}, where the DEM's u_s is {fmt(off_ref, 3)} SE from 0"
+                else:
+                    ratio, rse = u / u[i], np.abs(u / u[i]) * np.hypot(se / u, se[i] / u[i])
+                    others = np.arange(len(u)) != i
+                    off = np.abs(model / model[i] - ratio)[others] / rse[others]
                 if m != "paper":
                     what += f"; model/DEM {_span(model / u, 3)}"
             else:
@@ -171,10 +182,14 @@ def u_s_fits(table, quote, k, reference_phi=4.0):
                 what = "magnitude"
             fits = bool(np.all(off <= k))
             words.append("fits" if fits else "misses")
-            lines.append(f"{m}, {name} ({what}): largest |model − DEM| = {fmt(np.nanmax(off), 3)} SE")
+            if np.nanmax(off) > worst[0]:
+                worst = (float(np.nanmax(off)), name)
             per += [(f"{name} φ = {fmt(r['phi'], 3)}", f"u_s = {_pm(r['u_s'], r['u_s_err'])} cm/s",
                      f"{m}: {fmt(r[f'u_s_{m}'], 3)} ({what})", "fits" if fits else "misses") for _, r in part.iterrows()]
         verdicts[m] = combine(WORD[w] for w in words) if words else UNTESTABLE
+        if words:
+            lines.append(f"{m}: fits {words.count('fits')} of {len(words)} series; largest |model − DEM| = "
+                         f"{fmt(worst[0], 3)} SE ({worst[1]})")
     paper = verdicts.get("paper", UNTESTABLE)
     detail = "; ".join(f"{m} {v}" for m, v in verdicts.items())
     if not len(pts):
@@ -183,7 +198,8 @@ def u_s_fits(table, quote, k, reference_phi=4.0):
                 f"a test against the simulation, not against Duran et al.'s data: in 3D every φ's model u_s within "
                 f"{fmt(k)} SE of the DEM's over the same window of heights; in 2D, where the paper's u_s is not a "
                 f"velocity, each model's shape u_s(φ)/u_s(φ = {fmt(reference_phi)}) against the DEM's (the measured-friction "
-                "models' magnitudes shown, not judged); the verdict is the paper's model's, each model's beside it",
+                "models' magnitudes shown, not judged; a model stopping inside the window at that φ misses where the "
+                "DEM's u_s there is resolved); the verdict is the paper's model's, each model's beside it",
                 lines or ["no release committed yet"], [f"{m}: {v}" for m, v in verdicts.items()], paper,
                 detail, detail[:110], per or None)
 
