@@ -70,6 +70,16 @@ def test_the_rise_velocity_row_is_the_sign_of_the_slope_of_u_s_against_phi():
     assert cgv.rise_grows(two, QUOTE, K)["word"] == UNTESTABLE
 
 
+def test_the_rise_velocity_row_gives_each_model_one_line_naming_the_series_where_its_u_s_grows():
+    rows = [point(phi=p, u_s=0.1 * p, u_s_err=0.01, u_s_weight=0.2 * p, u_s_archimedes=1.0 / p) for p in (2.0, 4.0, 6.0)]
+    rows += [point(phi=p, s=0.1, u_s=0.1 * p, u_s_err=0.01, u_s_weight=-0.2 * p, u_s_archimedes=0.3 * p)
+             for p in (2.0, 4.0, 6.0)]
+    models = cgv.rise_grows(table(*rows), QUOTE, K)["models"]
+    assert "weight: u_s increasing in 1 of 2 series (bath, s = 1)" in models
+    assert "archimedes: u_s increasing in 1 of 2 series (bath, the light s)" in models
+    assert not any(line.startswith("paper") for line in models)  # in 2D the paper's u_s is not a velocity
+
+
 # ------------------------------------------------------------------ u_s fits, each model
 def test_u_s_fits_is_judged_in_2d_on_the_shape_against_phi_and_in_3d_on_magnitudes():
     rows = []

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from common.dem.gravity import write_table
-from common.dem.gravity_points import convergence_table
+from common.dem.gravity_points import convergence_table, maybe
 from common.markdown import document, fmt
 from common.tables import log_to, read_csv
 

@@ -106,7 +106,7 @@ def rise_grows(table, quote, k):
     """The rise velocity grows with phi: the DEM's u_s against phi at s = 1 and at the light s, each drive."""
     pts = _judged(table)
     pts = pts[np.isfinite(pts["u_s"].to_numpy(float)) & np.isclose(pts["e"], FIG5_E)] if len(pts) else pts
-    series, dem, models, per = [], [], [], []
+    series, dem, per, shapes = [], [], [], {}
     for drive in DRIVES:
         for light in (False, True):
             part = pts[(pts["drive"] == drive) & ((pts["s"] < 1) if light else np.isclose(pts["s"], 1.0))]
@@ -125,9 +125,13 @@ def rise_grows(table, quote, k):
                     continue
                 us = part[f"u_s_{m}"].to_numpy(float)
                 if np.all(np.isfinite(us)):
-                    models.append(f"{name}, {m}: u_s " + ("increasing" if np.all(np.diff(us) > 0) else "not increasing"))
+                    shapes.setdefault(m, []).append((name, bool(np.all(np.diff(us) > 0))))
             per += [(f"{name} φ = {fmt(r['phi'], 3)} s = {fmt(r['s'], 3)}", f"u_s = {_pm(r['u_s'], r['u_s_err'])} cm/s",
                      ", ".join(f"{m} {fmt(r[f'u_s_{m}'], 3)}" for m in MODELS), what) for _, r in part.iterrows()]
+    # one line per model: the series over which its u_s increases with phi
+    models = [f"{m}: u_s increasing in {sum(up for _, up in got)} of {len(got)} series"
+              + (f" ({', '.join(n for n, up in got if up)})" if any(up for _, up in got) else "")
+              for m, got in shapes.items()]
     word = combine(WORD[w] for _, w in series) if series else UNTESTABLE
     detail = tally(series, "series") if series else "no drive has u_s at 3 φ yet (the releases, the sweep's stage 3, are not yet run)"
     return _row("the rise velocity grows with φ (DEM releases)", quote,
