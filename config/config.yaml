@@ -586,9 +586,15 @@ dem_gravity:
       close_stage: 3
       close_added_stage: 4
     2d_bath_e0.95:         # less dissipation at two phi: s = 1 and the two s nearest s*
-      {D: 2, drive: bath, e: 0.95, s: {2: [0.13, 0.2, 1.0], 4: [0.026, 0.038, 1.0]}, stage: 5}
-    2d_vibrated_e0.95:
-      {D: 2, drive: vibrated, e: 0.95, s: {2: [0.12, 0.17, 1.0], 4: [0.09, 0.13, 1.0]}, stage: 5}
+      {D: 2, drive: bath, e: 0.95, s: {2: [0.13, 0.2, 1.0], 4: [0.026, 0.038, 1.0]}, stage: 5,
+       close: {2: [0.2], 4: [0.038]}, close_stage: 6}  # seeds 2-3 at the s nearest the s* stage 5 measured
+    2d_vibrated_e0.95:     # and at s = 1, phi = 4, whose one seed left the sign unresolved; at e = 0.95 the
+                           #   vibrated gas is five times hotter than at 0.85 (T ~ 5 erg, a scale height ~ 37 d)
+                           #   and filled the 100 d box (10-20 % of its largest packing at the ceiling); at
+                           #   250 d the phi = 4, s = 1 gas (T ~ 8 erg, over an intruder the floor throws) still
+                           #   reached 1.0 % there: 400 d
+      {D: 2, drive: vibrated, e: 0.95, s: {2: [0.12, 0.17, 1.0], 4: [0.09, 0.13, 1.0]}, stage: 5,
+       close: {2: [0.12], 4: [1.0]}, close_stage: 6, keys: {ceiling_d: 400.0}}
     3d_bath:               # 3D: a column 16 d wide (two phi = 4 intruders), 2500 grains; s = 1 and one light s
       {D: 3, drive: bath, e: 0.85, s: {2: [0.2, 1.0], 4: [0.1, 1.0]}, stage: 7,
        keys: {n_grains: 2500, width_d: 16.0, sim_time_s: 6.0}}
