@@ -192,13 +192,19 @@ for ax, light in ((g, False), (h, True)):
         continue
     for drive, r in part.groupby("drive"):
         r = r.sort_values("phi")
-        ax.errorbar(r["phi"], r["u_s"], yerr=K * r["u_s_err"], color="k", marker=DRIVE_MARKER[drive],
-                    markerfacecolor="k" if drive == "bath" else "white", linestyle="none", capsize=2,
-                    label=f"DEM, {drive}")
+        ok = r["judged"].astype(bool)  # a floor-driven or condensed point: grey, and no model line through it
+        ax.errorbar(r.loc[ok, "phi"], r.loc[ok, "u_s"], yerr=K * r.loc[ok, "u_s_err"], color="k",
+                    marker=DRIVE_MARKER[drive], markerfacecolor="k" if drive == "bath" else "white",
+                    linestyle="none", capsize=2, label=f"DEM, {drive}")
+        if (~ok).any():
+            ax.errorbar(r.loc[~ok, "phi"], r.loc[~ok, "u_s"], yerr=K * r.loc[~ok, "u_s_err"], color="0.6",
+                        marker=DRIVE_MARKER[drive], markerfacecolor="white", linestyle="none", capsize=2,
+                        label=f"DEM, {drive}, not judged")
         for m in MODELS:
             if m == "paper" and D == 2:
                 continue  # its 2D u_s is not a velocity (docs/errata.md, (drag))
-            ax.plot(r["phi"], r[f"u_s_{m}"], color=COLOUR[m], linestyle=DRIVE_STYLE[drive], linewidth=1.1)
+            ax.plot(r.loc[ok, "phi"], r.loc[ok, f"u_s_{m}"], color=COLOUR[m], linestyle=DRIVE_STYLE[drive],
+                    linewidth=1.1)
     ax.axhline(0.0, color="0.5", linewidth=0.8, linestyle=":")
     place_legend(ax, fontsize=7.5)
 
