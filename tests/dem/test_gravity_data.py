@@ -206,8 +206,8 @@ def test_the_gas_carries_the_weight_above_it_in_the_bulk_run_by_run(profiles):
 
 
 @pytest.mark.xfail(strict=True, reason="a known failure of the committed data, reported in docs/dem-gravity.md "
-                   "(The force balances): over the runs the pressure falls short of the weight by 3.8 +- 1.6 %, "
-                   "2.4 SE, not explained; strict, so a sweep whose data pass this check says so")
+                   "(The force balances): over the runs the pressure falls short of the weight by 3.7 +- 1.4 %, "
+                   "2.7 SE, not explained; strict, so a sweep whose data pass this check says so")
 def test_the_gas_carries_the_weight_above_it_in_the_bulk_over_the_runs(profiles):
     """The weighted mean over the runs of (p_bottom - p_top) / (weight between) - 1 is within 2 of its
     SE of 0: a systematic error of the pressure (a missing share of the contact stress) shows here."""
