@@ -18,10 +18,12 @@ from common.tables import log_to, read_csv
 
 log_to(snakemake)
 K = 2.0  # error bars: two standard errors, the verdicts' criterion
-table = read_csv(snakemake.input.table)
-sstar = read_csv(snakemake.input.sstar)
-forces = read_csv(snakemake.input.forces)
-curves = read_csv(snakemake.input.releases)
+# The panels are 2D's: a 3D point with the same drive, e, phi and s as a 2D one must not join its
+# curves (3D's rows are left out until the figure has panels for them)
+D = 2
+table, sstar, forces, curves = (frame[frame["D"] == D] if len(frame) else frame for frame in (
+    read_csv(snakemake.input.table), read_csv(snakemake.input.sstar), read_csv(snakemake.input.forces),
+    read_csv(snakemake.input.releases)))
 COLOUR = {m: f"C{i}" for i, m in enumerate(MODELS)}
 DRIVE_STYLE = {"bath": "-", "vibrated": "--"}
 DRIVE_MARKER = {"bath": "o", "vibrated": "s"}
@@ -42,7 +44,6 @@ fig, axes = start_figure(snakemake, layout="fixed", figsize=(17.0, 9.4), nrows=2
                          margins={"left": 0.045, "right": 0.985, "top": 0.93, "bottom": 0.14, "wspace": 0.42,
                                   "hspace": 0.42})
 (a, b, c, d_ax), (e_ax, f, g, h) = axes
-D = int(table["D"].min()) if len(table) else 2
 judged = table[table["judged"]]
 
 # (a) P(z) at the phi of the bath drive (e = 0.85 first) with the most judged s, and nu(z)
