@@ -80,6 +80,14 @@ def test_the_rise_velocity_row_gives_each_model_one_line_naming_the_series_where
     assert not any(line.startswith("paper") for line in models)  # in 2D the paper's u_s is not a velocity
 
 
+def test_the_rise_velocity_row_keeps_3d_points_out_of_the_2d_series():
+    # 2D grows at three phi; 3D's two points, falling fast, would turn the series' slope if they joined it
+    rows = [point(phi=p, u_s=0.1 * p, u_s_err=0.01) for p in (2.0, 4.0, 6.0)]
+    rows += [point(D=3, phi=p, u_s=-10.0 * p, u_s_err=0.01) for p in (2.0, 4.0)]
+    r = cgv.rise_grows(table(*rows), QUOTE, K)
+    assert r["word"] == SUPPORTED and "3D bath, s = 1: 2 φ, fewer than 3" in r["dem"]
+
+
 # ------------------------------------------------------------------ u_s fits, each model
 def test_u_s_fits_is_judged_in_2d_on_the_shape_against_phi_and_in_3d_on_magnitudes():
     rows = []
@@ -117,6 +125,14 @@ def test_u_s_fits_without_a_release_is_not_testable_and_says_so():
 def test_the_threshold_row_finds_a_threshold_only_below_a_rise(z, verdict):
     t = table(*[point(phi=p, z_rel_d=x) for p, x in zip((2.0, 4.0, 6.0), z)])
     assert cgv.no_threshold(t, QUOTE, K)["word"] == verdict
+
+
+def test_the_threshold_row_judges_3d_apart_from_2d():
+    # 2D rises at phi = 4 and 6; a 3D phi = 2 that sinks must not read as 2D's threshold below them
+    rows = [point(phi=p, z_rel_d=8.0) for p in (4.0, 6.0)] + [point(D=3, phi=p, z_rel_d=-8.0) for p in (2.0, 4.0)]
+    r = cgv.no_threshold(table(*rows), QUOTE, K)
+    assert any(line.startswith("bath: ") and "every φ > 1 rises" in line for line in r["dem"])
+    assert any(line.startswith("3D bath: ") and "no φ rises" in line for line in r["dem"])
 
 
 # ------------------------------------------------------------------ the buoyancy
@@ -186,3 +202,13 @@ def test_a_drive_is_not_resolved_while_the_point_nearest_a_groups_s_star_has_one
     thin = [dict(q, seeds=1) if q["phi"] == 4.0 and q["s"] == 0.16 else q for q in points]
     r = cgv.needs(sstar, "bath", K, table(*thin))
     assert r["word"] == NOT_RESOLVED and "1 of 2 groups" in r["detail"] and "needs nonequipartition" in r["detail"]
+
+
+def test_a_3d_group_on_its_one_planned_seed_counts_but_a_2d_group_on_one_seed_does_not():
+    # the 3D stage runs one seed per point (block SE): its group is judged on it; the same group in
+    # 2D, where the sweep runs three seeds at the s nearest s*, leaves the drive not resolved
+    sstar = pd.DataFrame([dict(sstar_row(2.0, "weight", "weight"), D=3)])
+    points = [point(D=3, phi=2.0, s=s, seeds=1) for s in (0.16, 1.0)]
+    assert cgv.needs(sstar, "bath", K, table(*points))["word"] == SUPPORTED
+    flat = pd.DataFrame([sstar_row(2.0, "weight", "weight")])
+    assert cgv.needs(flat, "bath", K, table(*[dict(q, D=2) for q in points]))["word"] == NOT_RESOLVED

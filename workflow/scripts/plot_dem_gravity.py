@@ -2,8 +2,9 @@
 intruder's height distribution P(z) at one phi for each s with the gas's packing nu(z) (a); the
 grains' mean force on it F_c(z)/(m_I g), measured and each model's (b); s* against phi, the DEM's
 with its SE and each model's, each drive (c, d); the released intruder's z(t), Fig. 4 in the DEM,
-each drive (e, f); u_s against phi at s = 1 (g) and at the light s (h), Fig. 5 in the DEM. The DEM
-in black (errors: 2 SE), the models in colour. A panel whose data are not committed yet says so."""
+each drive (e, f); u_s against phi at s = 1 (g) and at the light s (h), Fig. 5 in the DEM. Panels
+(a, b, e, f) are 2D's; (c, d, g, h) put 3D's points beside 2D's. The DEM in black (errors: 2 SE),
+the models in colour. A panel whose data are not committed yet says so."""
 
 
 import math
@@ -18,14 +19,17 @@ from common.tables import log_to, read_csv
 
 log_to(snakemake)
 K = 2.0  # error bars: two standard errors, the verdicts' criterion
-# The panels are 2D's: a 3D point with the same drive, e, phi and s as a 2D one must not join its
-# curves (3D's rows are left out until the figure has panels for them)
+# The panels are 2D's but for s* (c, d) and u_s (g, h), where 3D's points stand beside 2D's: a 3D
+# point with the same drive, e, phi and s as a 2D one must not join its curves
 D = 2
-table, sstar, forces, curves = (frame[frame["D"] == D] if len(frame) else frame for frame in (
-    read_csv(snakemake.input.table), read_csv(snakemake.input.sstar), read_csv(snakemake.input.forces),
-    read_csv(snakemake.input.releases)))
+table, forces, curves = (frame[frame["D"] == D] if len(frame) else frame for frame in (
+    read_csv(snakemake.input.table), read_csv(snakemake.input.forces), read_csv(snakemake.input.releases)))
+sstar, every_point = read_csv(snakemake.input.sstar), read_csv(snakemake.input.table)  # (c, d); (g, h)
+DIM_STYLE = {2: "-", 3: ":"}  # the models' s* lines in (c, d)
+# (g, h): 2D's points by drive (bath filled, vibrated open), 3D's diamonds; the models' lines by both
+POINT_MARKER = {(2, "bath"): "o", (2, "vibrated"): "s", (3, "bath"): "D", (3, "vibrated"): "D"}
+LINE_STYLE = {(2, "bath"): "-", (2, "vibrated"): "--", (3, "bath"): ":", (3, "vibrated"): "-."}
 COLOUR = {m: f"C{i}" for i, m in enumerate(MODELS)}
-DRIVE_STYLE = {"bath": "-", "vibrated": "--"}
 DRIVE_MARKER = {"bath": "o", "vibrated": "s"}
 
 
@@ -138,25 +142,31 @@ else:
     note(b, "no judged point committed yet")
     b.set_title("(b) the grains' force F_c(z)/(m_I g)")
 
-# (c, d) s* against phi, each drive
+# (c, d) s* against phi, each drive: 2D filled markers and solid model lines, 3D open and dotted
 for ax, drive in ((c, "bath"), (d_ax, "vibrated")):
-    part = sstar[(sstar["drive"] == drive) & np.isclose(sstar["e"], 0.85)].sort_values("phi")
+    part = sstar[(sstar["drive"] == drive) & np.isclose(sstar["e"], 0.85)].sort_values("phi") if len(sstar) else sstar
+    letter = "(c)" if drive == "bath" else "(d)"
     ax.set(xlabel="size ratio φ", ylabel="s* (density ratio where z_rel = 0)", yscale="log",
-           title=f"(c) bath drive, e = 0.85: s*(φ)" if drive == "bath" else "(d) vibrated drive, e = 0.85: s*(φ)")
+           title=f"{letter} {drive} drive, e = 0.85: s*(φ)" + (" (3D open, dotted)" if (part["D"] == 3).any() else ""))
     log_axis(ax.yaxis, powers=False)
     if not len(part):
         note(ax, "no e = 0.85 point committed yet")
         continue
-    ok = np.isfinite(part["s_star_dem"].to_numpy(float))
-    if ok.any():
-        ax.errorbar(part["phi"][ok], part["s_star_dem"][ok], yerr=K * part["s_star_dem_err"][ok], color="k",
-                    marker=DRIVE_MARKER[drive], linestyle="none", capsize=2, label="DEM")
-    for m in MODELS:
-        if m == "paper":
-            continue
-        y = part[f"s_star_{m}"].to_numpy(float)
-        ax.plot(part["phi"], y, color=COLOUR[m], marker=".", linewidth=1.1)
-    if not ok.any():
+    found = False
+    for dim, sub in part.groupby("D"):
+        dim = int(dim)
+        ok = np.isfinite(sub["s_star_dem"].to_numpy(float))
+        if ok.any():
+            found = True
+            ax.errorbar(sub["phi"][ok], sub["s_star_dem"][ok], yerr=K * sub["s_star_dem_err"][ok], color="k",
+                        marker=DRIVE_MARKER[drive], markerfacecolor="k" if dim == 2 else "white", linestyle="none",
+                        capsize=2, label=f"DEM, {dim}D")
+        for m in MODELS:
+            if m == "paper":
+                continue
+            ax.plot(sub["phi"], sub[f"s_star_{m}"].to_numpy(float), color=COLOUR[m], marker=".",
+                    linestyle=DIM_STYLE[dim], linewidth=1.1)
+    if not found:
         note(ax, "the DEM's z_rel has not changed sign\nat any φ committed yet")
     else:
         place_legend(ax, fontsize=7.5)
@@ -182,8 +192,8 @@ for ax, drive in ((e_ax, "bath"), (f, "vibrated")):
     ax.set_title(f"{letter} {drive} drive, φ = {phi:g}: z(t) after a release (Fig. 4)")
     place_legend(ax, fontsize=7.5)
 
-# (g, h) u_s against phi at s = 1 and at the light s (Fig. 5 in the DEM)
-released = table[np.isfinite(table["u_s"].to_numpy(float))] if len(table) else table
+# (g, h) u_s against phi at s = 1 and at the light s (Fig. 5 in the DEM), 2D and 3D
+released = every_point[np.isfinite(every_point["u_s"].to_numpy(float))] if len(every_point) else every_point
 for ax, light in ((g, False), (h, True)):
     ax.set(xlabel="size ratio φ", ylabel="u_s [cm/s]",
            title="(h) the light s: u_s(φ) (Fig. 5)" if light else "(g) s = 1: u_s(φ) (Fig. 5)")
@@ -191,21 +201,21 @@ for ax, light in ((g, False), (h, True)):
     if not len(part):
         note(ax, "no release committed yet")
         continue
-    for drive, r in part.groupby("drive"):
-        r = r.sort_values("phi")
+    for (dim, drive), r in part.groupby(["D", "drive"]):
+        key, r = (int(dim), drive), r.sort_values("phi")
         ok = r["judged"].astype(bool)  # a floor-driven or condensed point: grey, and no model line through it
         ax.errorbar(r.loc[ok, "phi"], r.loc[ok, "u_s"], yerr=K * r.loc[ok, "u_s_err"], color="k",
-                    marker=DRIVE_MARKER[drive], markerfacecolor="k" if drive == "bath" else "white",
-                    linestyle="none", capsize=2, label=f"DEM, {drive}")
+                    marker=POINT_MARKER[key], markerfacecolor="k" if drive == "bath" else "white",
+                    linestyle="none", capsize=2, label=f"DEM, {key[0]}D {drive}")
         if (~ok).any():
             ax.errorbar(r.loc[~ok, "phi"], r.loc[~ok, "u_s"], yerr=K * r.loc[~ok, "u_s_err"], color="0.6",
-                        marker=DRIVE_MARKER[drive], markerfacecolor="white", linestyle="none", capsize=2,
-                        label=f"DEM, {drive}, not judged")
+                        marker=POINT_MARKER[key], markerfacecolor="white", linestyle="none", capsize=2,
+                        label=f"DEM, {key[0]}D {drive}, not judged")
         for m in MODELS:
-            if m == "paper" and D == 2:
+            if m == "paper" and key[0] == 2:
                 continue  # its 2D u_s is not a velocity (docs/errata.md, (drag))
-            ax.plot(r.loc[ok, "phi"], r.loc[ok, f"u_s_{m}"], color=COLOUR[m], linestyle=DRIVE_STYLE[drive],
-                    linewidth=1.1)
+            ax.plot(r.loc[ok, "phi"], r.loc[ok, f"u_s_{m}"], color=COLOUR[m], linestyle=LINE_STYLE[key],
+                    marker="." if ok.sum() == 1 else None, linewidth=1.1)
     ax.axhline(0.0, color="0.5", linewidth=0.8, linestyle=":")
     place_legend(ax, fontsize=7.5)
 
@@ -213,7 +223,9 @@ handles = [Line2D([], [], color=COLOUR[m], linewidth=1.6, label=DESCRIPTION[m]) 
 handles += [Line2D([], [], color="k", marker="o", markersize=3.5, linestyle="none", label="DEM, its momentum balance (b)"),
             Line2D([], [], color="0.45", marker="^", markersize=3.5, markerfacecolor="white", linestyle="none",
                    label="DEM, LAMMPS's contact force (b)")]
-handles += [Line2D([], [], color="0.3", linestyle=DRIVE_STYLE[dr], label=f"models, {dr} drive (g, h)") for dr in DRIVE_STYLE]
+handles += [Line2D([], [], color="0.3", linestyle=LINE_STYLE[key], label=f"models, {key[0]}D {key[1]} drive (g, h)")
+            for key in LINE_STYLE if len(released) and ((released["D"] == key[0]) & (released["drive"] == key[1])).any()]
 fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=8, frameon=False, bbox_to_anchor=(0.5, 0.0))
-fig.suptitle(f"The intruder under gravity in a fluidised DEM bed ({D}D) against the models (DEM: 2 SE)", fontsize=11)
+dims = f"{D}D; (c, d, g, h) 2D and 3D" if len(every_point) and (every_point["D"] == 3).any() else f"{D}D"
+fig.suptitle(f"The intruder under gravity in a fluidised DEM bed ({dims}) against the models (DEM: 2 SE)", fontsize=11)
 save_figure(fig, snakemake)

@@ -32,8 +32,9 @@ from .verdicts import CONTRADICTED, NOT_RESOLVED, SUPPORTED, UNTESTABLE, combine
 HEADING = "## The intruder under gravity in the DEM"
 DRIVES = ("bath", "vibrated")
 FIG5_E = 0.85  # Fig. 5's restitution, the e of the sweep
-# The seeds the sweep runs where a verdict is close, at the s nearest s* (config dem_gravity.close_seeds)
-CLOSE_SEEDS = 3
+# The seeds the sweep runs where a verdict is close, at the s nearest s* (config dem_gravity.close_seeds),
+# by dimension: the 3D stage is one seed per point with block SE (its points have no `close` entry)
+CLOSE_SEEDS = {2: 3, 3: 1}
 WORD = {"rises": SUPPORTED, "sinks": CONTRADICTED, "not resolved": NOT_RESOLVED, "grows": SUPPORTED,
         "falls": CONTRADICTED, "fits": SUPPORTED, "misses": CONTRADICTED, "equal": SUPPORTED, "unequal": CONTRADICTED,
         "f_b": SUPPORTED, "not f_b": CONTRADICTED, "not testable": UNTESTABLE}
@@ -107,27 +108,28 @@ def rise_grows(table, quote, k):
     pts = _judged(table)
     pts = pts[np.isfinite(pts["u_s"].to_numpy(float)) & np.isclose(pts["e"], FIG5_E)] if len(pts) else pts
     series, dem, per, shapes = [], [], [], {}
-    for drive in DRIVES:
-        for light in (False, True):
-            part = pts[(pts["drive"] == drive) & ((pts["s"] < 1) if light else np.isclose(pts["s"], 1.0))]
-            part = part.sort_values("phi")
-            name = f"{drive}, {'the light s' if light else 's = 1'}"
-            slope, se = _weighted_slope(part["phi"], part["u_s"], part["u_s_err"])
-            if not math.isfinite(slope):
-                if len(part):
-                    dem.append(f"{name}: {len(part)} φ, fewer than 3")
+    # one series per dimension, drive and s (a 3D point never joins a 2D series); 2D's unprefixed
+    keys = [(D, drive, light) for D in sorted({int(x) for x in pts["D"]}) for drive in DRIVES for light in (False, True)]
+    for D, drive, light in keys:
+        part = pts[(pts["D"] == D) & (pts["drive"] == drive) & ((pts["s"] < 1) if light else np.isclose(pts["s"], 1.0))]
+        part = part.sort_values("phi")
+        name = ("" if D == 2 else f"{D}D ") + f"{drive}, {'the light s' if light else 's = 1'}"
+        slope, se = _weighted_slope(part["phi"], part["u_s"], part["u_s_err"])
+        if not math.isfinite(slope):
+            if len(part):
+                dem.append(f"{name}: {len(part)} φ, fewer than 3")
+            continue
+        what = "grows" if slope > k * se else "falls" if slope < -k * se else "not resolved"
+        series.append((name, what))
+        dem.append(f"{name}: du_s/dφ = {_pm(slope, se)} cm/s over {phi_list(part['phi'])}")
+        for m in MODELS:
+            if m == "paper" and D == 2:
                 continue
-            what = "grows" if slope > k * se else "falls" if slope < -k * se else "not resolved"
-            series.append((name, what))
-            dem.append(f"{name}: du_s/dφ = {_pm(slope, se)} cm/s over {phi_list(part['phi'])}")
-            for m in MODELS:
-                if m == "paper" and int(part["D"].iloc[0]) == 2:
-                    continue
-                us = part[f"u_s_{m}"].to_numpy(float)
-                if np.all(np.isfinite(us)):
-                    shapes.setdefault(m, []).append((name, bool(np.all(np.diff(us) > 0))))
-            per += [(f"{name} φ = {fmt(r['phi'], 3)} s = {fmt(r['s'], 3)}", f"u_s = {_pm(r['u_s'], r['u_s_err'])} cm/s",
-                     ", ".join(f"{m} {fmt(r[f'u_s_{m}'], 3)}" for m in MODELS), what) for _, r in part.iterrows()]
+            us = part[f"u_s_{m}"].to_numpy(float)
+            if np.all(np.isfinite(us)):
+                shapes.setdefault(m, []).append((name, bool(np.all(np.diff(us) > 0))))
+        per += [(f"{name} φ = {fmt(r['phi'], 3)} s = {fmt(r['s'], 3)}", f"u_s = {_pm(r['u_s'], r['u_s_err'])} cm/s",
+                 ", ".join(f"{m} {fmt(r[f'u_s_{m}'], 3)}" for m in MODELS), what) for _, r in part.iterrows()]
     # one line per model: the series over which its u_s increases with phi
     models = [f"{m}: u_s increasing in {sum(up for _, up in got)} of {len(got)} series"
               + (f" ({', '.join(n for n, up in got if up)})" if any(up for _, up in got) else "")
@@ -213,10 +215,11 @@ def no_threshold(table, quote, k):
     pts = _judged(table)
     pts = pts[np.isclose(pts["s"], 1.0) & np.isclose(pts["e"], FIG5_E)] if len(pts) else pts
     series, dem = [], []
-    for drive in DRIVES:
-        part = pts[pts["drive"] == drive].sort_values("phi")
+    for D, drive in ((D, drive) for D in sorted({int(x) for x in pts["D"]}) for drive in DRIVES):
+        part = pts[(pts["D"] == D) & (pts["drive"] == drive)].sort_values("phi")  # 2D and 3D apart
         if part["phi"].nunique() < 2:
             continue
+        name = drive if D == 2 else f"{D}D {drive}"
         signs = part["sign_dem"].to_numpy(int)
         up = np.flatnonzero(signs > 0)
         if not len(up):
@@ -225,8 +228,8 @@ def no_threshold(table, quote, k):
             what, text = "sinks", (f"a threshold: φ = {fmt(part['phi'].iloc[up[0]], 3)} rises, smaller φ > 1 do not")
         else:
             what, text = "rises", "every φ > 1 rises"
-        dem.append(f"{drive}: {phi_list(part['phi'])}, signs {''.join(sign_symbol(s) for s in signs)}: {text}")
-        series.append((drive, {"rises": SUPPORTED, "sinks": CONTRADICTED, "not testable": UNTESTABLE}[what]))
+        dem.append(f"{name}: {phi_list(part['phi'])}, signs {''.join(sign_symbol(s) for s in signs)}: {text}")
+        series.append((name, {"rises": SUPPORTED, "sinks": CONTRADICTED, "not testable": UNTESTABLE}[what]))
     word = combine(w for _, w in series) if series else UNTESTABLE
     detail = (tally(series, "drives") if series else "fewer than 2 φ at s = 1 in every drive yet")
     return _row("there is no threshold φ_c (DEM, s = 1)", quote,
@@ -322,7 +325,7 @@ def needs(sstar, drive, k, table=None):
                     f"least: {least or 'none'} (of the library's four: {library or 'none'})"))
         groups.append((label, least, library))
         seeds = _close_point_seeds(table, g) if table is not None else None
-        if seeds is not None and seeds < CLOSE_SEEDS:
+        if seeds is not None and seeds < CLOSE_SEEDS[int(g["D"])]:
             thin.append(label)
     order = {m: i for i, m in enumerate(MODELS)}
     if not groups:
@@ -340,7 +343,7 @@ def needs(sstar, drive, k, table=None):
         if thin:
             word = NOT_RESOLVED
             detail = (f"one seed at the s nearest s* in {len(thin)} of {len(groups)} groups (the sweep's "
-                      f"{CLOSE_SEEDS} seeds not run at that s); on those: {detail}")
+                      f"{CLOSE_SEEDS[2]} seeds not run at that s); on those: {detail}")
             numbers = (f"one seed at the s nearest s* in {len(thin)} of {len(groups)} groups; on one seed it needs "
                        f"{most or 'none'}")[:110]
     return _row(f"some model describes the {drive} drive (which it needs)",
