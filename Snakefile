@@ -116,7 +116,8 @@ if "dem_gravity" in config:
         include: "workflow/rules/gravity_models.smk"
 
         EXTRA += ["figures/dem_gravity.png", "figures/dem_gravity.pdf", "figures/dem_gravity.csv",
-                  "figures/dem_gravity_sstar.csv", "figures/dem_gravity_points.md", "figures/dem_gravity_sstar.md"]
+                  "figures/dem_gravity_sstar.csv", "figures/dem_gravity_points.md", "figures/dem_gravity_sstar.md",
+                  "figures/dem_gravity_friction.csv"]
 
 # The model against the DEM: needs the DEM's committed data and the claims table.
 if "dem_validation" in config:

@@ -295,3 +295,29 @@ def test_the_committed_signs_are_those_of_the_models_z_rel_and_the_papers_is_up(
         np.testing.assert_array_equal(table[f"sign_{m}"], np.sign(table[f"z_rel_d_{m}"]).astype(int))
     assert (table.loc[table["e"] < 1, "sign_paper"] == 1).all()
     assert (table.loc[table["e"] == 1, "sign_paper"] == 0).all()
+
+
+def test_the_papers_stokes_friction_is_six_pi_mu_r_I_in_3d_blind_to_the_intruders_density_and_absent_in_2d():
+    # Appendix A's dilute viscosity at nu -> 0 is Chapman-Enskog's 5/(16 sigma^2) sqrt(m T / pi) for
+    # spheres of diameter sigma = 2 r_F; at nu = 1e-6 the Enskog corrections are ~1e-5 of it
+    from dataclasses import replace
+    T, phi = 2.0, 4.0
+    base = bi.MeasuredScene(D=3, drive="bath", e=0.85, phi=phi, s=1.0, nu=1e-6, T_erg=T, dnu_dz=0.0, dT_dz=0.0,
+                            r_F=R_F, rho=RHO, g=G, N=2500)
+    mu = 5.0 / (16.0 * (2 * R_F) ** 2) * math.sqrt(grain_mass(R_F, RHO) * T / math.pi)
+    assert gs.stokes_friction(base) == pytest.approx(6 * math.pi * mu * phi * R_F, rel=1e-3)
+    assert gs.stokes_friction(replace(base, s=0.1)) == pytest.approx(gs.stokes_friction(base), rel=1e-12)
+    assert math.isnan(gs.stokes_friction(replace(base, D=2)))
+
+
+def test_the_friction_figure_csv_carries_the_measured_friction_unchanged_and_the_ratio_to_stokes():
+    path = ROOT / "figures" / "dem_gravity_friction.csv"
+    if not path.exists():
+        pytest.skip("figures/dem_gravity_friction.csv is not built")
+    out, measured = pd.read_csv(path), pd.read_csv(ROOT / "data" / "dem" / "gravity" / "friction.csv")
+    assert list(out["run"]) == list(measured["run"])
+    pd.testing.assert_frame_equal(out[measured.columns], measured)  # copied, not recomputed
+    three = out["D"] == 3
+    assert out.loc[~three, "stokes_friction"].isna().all()  # no friction's units in 2D
+    assert (out.loc[three, "stokes_friction"] > 0).all()
+    np.testing.assert_allclose(out["gamma_over_stokes"], out["gamma"] / out["stokes_friction"], rtol=1e-12)

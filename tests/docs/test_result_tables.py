@@ -287,10 +287,12 @@ SPECS = {
         measured={"steady ⟨z_I⟩ [d]": pair("z_steady_d", "z_steady_err_d"), "late z [d]": pair("z_late_d", "z_late_err_d"),
                   "u_s [cm/s]": pair("u_s", "u_s_err")}),
     "dem_gravity_friction": dict(
-        csv="data/dem/gravity/friction.csv", rows=lambda t: t, key={"run": "run"}, text={"drive": lambda r: r["drive"]},
-        number={"φ": lambda r: r["phi"], "s": lambda r: r["s"], "height [d]": lambda r: r["height_d"],
-                "F [dyn]": lambda r: r["push_dyn"], "drift / thermal": lambda r: r["v_drift_over_thermal"]},
-        measured={"⟨v_x⟩ [cm/s]": pair("v_drift", "v_drift_err"), "γ [g/s]": pair("gamma", "gamma_err")}),
+        csv="figures/dem_gravity_friction.csv", rows=lambda t: t, key={"run": "run"}, text={"drive": lambda r: r["drive"]},
+        number={"D": lambda r: r["D"], "φ": lambda r: r["phi"], "s": lambda r: r["s"], "height [d]": lambda r: r["height_d"],
+                "F [dyn]": lambda r: r["push_dyn"], "drift / thermal": lambda r: r["v_drift_over_thermal"],
+                "6πμr_I [g/s]": lambda r: r["stokes_friction"]},
+        measured={"⟨v_x⟩ [cm/s]": pair("v_drift", "v_drift_err"), "γ [g/s]": pair("gamma", "gamma_err"),
+                  "γ / 6πμr_I": lambda r: (r["gamma"] / r["stokes_friction"], r["gamma_err"] / r["stokes_friction"])}),
     "dem_gravity_convergence": dict(
         csv="figures/dem_gravity_convergence.csv", rows=lambda t: t, key={"variant": "variant"},
         text={"drive": lambda r: r["drive"]},

@@ -192,22 +192,6 @@ rule tabulate_dem_gravity_releases:
         "../scripts/tabulate_dem_gravity_releases.py"
 
 
-rule tabulate_dem_gravity_friction:
-    """figures/dem_gravity_friction.md: the intruder's friction measured in the bed."""
-    input:
-        friction=f"{GRAVITY_DATA}/friction.csv",
-        tables=TABLES,
-        markdown=MARKDOWN,
-    output:
-        "figures/dem_gravity_friction.md",
-    log:
-        "logs/tabulate/dem_gravity_friction.log",
-    conda:
-        ENV
-    script:
-        "../scripts/tabulate_dem_gravity_friction.py"
-
-
 rule tabulate_dem_gravity_convergence:
     """figures/dem_gravity_convergence.csv and .md: each variant against its point's default."""
     input:

@@ -100,3 +100,25 @@ rule tabulate_dem_gravity_sstar:
         ENV
     script:
         "../scripts/tabulate_dem_gravity_sstar.py"
+
+
+rule tabulate_dem_gravity_friction:
+    """figures/dem_gravity_friction.csv and .md: the intruder's friction measured in the bed, in 3D
+    beside the paper's Stokes friction 6 pi mu r_I at the same height (its drag, Eq. (drag))."""
+    input:
+        LIBRARY,
+        GRAVITY_MODELS_MODULE,
+        friction=f"{GRAVITY_DATA}/friction.csv",
+        runs=f"{GRAVITY_DATA}/runs.csv",
+        profiles=f"{GRAVITY_DATA}/profiles.csv",
+        tables=TABLES,
+        markdown=MARKDOWN,
+    output:
+        csv="figures/dem_gravity_friction.csv",
+        md="figures/dem_gravity_friction.md",
+    log:
+        "logs/tabulate/dem_gravity_friction.log",
+    conda:
+        ENV
+    script:
+        "../scripts/tabulate_dem_gravity_friction.py"

@@ -65,6 +65,7 @@ from scipy.optimize import brentq
 
 from brazilnut import intruder as bi
 from brazilnut import kinetic
+from brazilnut.drag import zeta_paper
 from brazilnut.scene import number_density
 
 from ..dem.gravity import BALANCE_FLOOR_MARGIN_D
@@ -324,29 +325,49 @@ def enskog_rate_shape(scene: bi.MeasuredScene) -> float:
     return n * chi * scene.sigma ** (scene.D - 1) * math.sqrt(m_red * scene.T_erg) * (1.0 + scene.e)
 
 
+def friction_scenes(friction: pd.DataFrame, runs: pd.DataFrame, profiles: pd.DataFrame) -> list:
+    """Each friction run's local scene: [(its row, the MeasuredScene at its height or None)]. The
+    gas at its height is its point's steady run's (seed 1's profile); None where that run is not
+    committed."""
+    out = []
+    for _, f in friction.iterrows():
+        steady = runs[(runs["kind"] == "steady")]
+        for k, v in zip(POINT, (f["D"], f["drive"], f["phi"], f["s"], f["e"])):
+            steady = steady[steady[k] == v]
+        if steady.empty:
+            out.append((f, None))
+            continue
+        run = steady.sort_values("seed").iloc[0]
+        prof = profiles[profiles["run"] == run["run"]]
+        gas = gas_profile(prof, run)
+        scene = intruder_scene(run, prof, gas)
+        h = float(f["height_d"]) * 2.0 * float(run["r_F"])
+        out.append((f, _replace(scene, nu=float(np.interp(h, gas.z, gas.nu)),
+                                T_erg=float(np.interp(h, gas.z, gas.T_erg)))))
+    return out
+
+
+def stokes_friction(scene: bi.MeasuredScene) -> float:
+    """The paper's friction at a local scene, 6 pi mu r_I [g/s] with Appendix A's viscosity at the
+    scene's nu and T (Eq. (drag), brazilnut.drag.zeta_paper). NaN in 2D, where the paper's drag
+    has no friction's units (docs/errata.md, (drag))."""
+    if scene.D != 3:
+        return math.nan
+    return float(zeta_paper(scene.paper_scene()))
+
+
 def friction_model(friction: pd.DataFrame, runs: pd.DataFrame, profiles: pd.DataFrame) -> dict:
     """Per (D, drive, e): the constant c of zeta = c x enskog_rate_shape fitted (the mean of
     zeta/shape, weighted by 1/err^2) to the friction runs, with its spread over heights, and
     the runs' rows: {key: {"c", "c_err", "spread", "rows": [(height_d, zeta, zeta_err, shape)]}}.
-    Each friction run's gas at its height is its point's steady run (seed 1's profile)."""
+    Each friction run's gas at its height is its point's steady run's (friction_scenes)."""
     out = {}
     if friction is None or not len(friction):
         return out
     for key, group in friction.groupby(["D", "drive", "e"]):
-        rows = []
-        for _, f in group.iterrows():
-            steady = runs[(runs["kind"] == "steady")]
-            for k, v in zip(POINT, (f["D"], f["drive"], f["phi"], f["s"], f["e"])):
-                steady = steady[steady[k] == v]
-            if steady.empty or not np.isfinite(f["gamma"]) or f["gamma"] <= 0:
-                continue
-            run = steady.sort_values("seed").iloc[0]
-            prof = profiles[profiles["run"] == run["run"]]
-            gas = gas_profile(prof, run)
-            scene = intruder_scene(run, prof, gas)
-            h = float(f["height_d"]) * 2.0 * float(run["r_F"])
-            local = _replace(scene, nu=float(np.interp(h, gas.z, gas.nu)), T_erg=float(np.interp(h, gas.z, gas.T_erg)))
-            rows.append((float(f["height_d"]), float(f["gamma"]), float(f["gamma_err"]), enskog_rate_shape(local)))
+        rows = [(float(f["height_d"]), float(f["gamma"]), float(f["gamma_err"]), enskog_rate_shape(local))
+                for f, local in friction_scenes(group, runs, profiles)
+                if local is not None and np.isfinite(f["gamma"]) and f["gamma"] > 0]
         if not rows:
             continue
         ratio = np.array([z / s for _, z, _, s in rows])
