@@ -617,10 +617,18 @@ dem_gravity:
     2d_vibrated_light:
       {D: 2, drive: vibrated, e: 0.85, stage: 4, keys: {release_s: 0.8},
        at: {1: [{s: 0.4}], 2: [{s: 0.08}], 3: [{s: 0.045}], 4: [{s: 0.06}], 6: [{s: 0.04}]}}
+    3d_bath_heavy:         # 3D: the s = 1 falls, with the bath only: the 3D bed over the vibrated floor is
+                           #   condensed (bulk nu ~0.4, stage 7), not judged. A 3D release run costs ~17 min
+                           #   of a core; a light one would need ~2 s per release (the phi = 4, s = 0.1
+                           #   intruder took ~1.7 s to climb from the floor in its steady run): ~1 h
+      {D: 3, drive: bath, e: 0.85, stage: 8, keys: {release_s: 0.5, n_grains: 2500, width_d: 16.0},
+       at: {2: [{s: 1.0, hold_d: 25.0}], 4: [{s: 1.0, hold_d: 25.0}]}}
   friction:                # the intruder held at each height (its centre, in d), pushed sideways by 0.05 m_I g
     2d_bath: {D: 2, drive: bath, e: 0.85, phi: 4.0, s: 1.0, heights_d: [5.0, 12.0, 20.0], keys: {sim_time_s: 6.0}, stage: 5}
     2d_vibrated: {D: 2, drive: vibrated, e: 0.85, phi: 4.0, s: 1.0, heights_d: [5.0, 12.0, 20.0], keys: {sim_time_s: 6.0},
                   stage: 5}
+    3d_bath: {D: 3, drive: bath, e: 0.85, phi: 4.0, s: 1.0, heights_d: [5.0, 12.0, 20.0],
+              keys: {sim_time_s: 6.0, n_grains: 2500, width_d: 16.0}, stage: 8}
   variants:                # the convergence study, each changing one key at one point (an intruder off the floor)
     bath_kn10: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, kn: 5.0e+6, stage: 6}
     bath_dt_half: {at: {D: 2, drive: bath, phi: 3.0, s: 0.1, e: 0.85}, dt_fraction: 0.025, stage: 6}
