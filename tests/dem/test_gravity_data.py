@@ -176,13 +176,16 @@ def test_the_intruder_at_equilibrium_has_the_baths_temperature_at_every_size(poi
 
 
 # -- the balances ---------------------------------------------------------------------------------------
-def gas_balance(profiles):
+def gas_balance(profiles, runs, condensed=False):
     """dp/dz = -n m g between two heights of the bulk (where the intruder does not reach), in every run
-    with checked bins: (the deviations of p_zz(z) - p_zz(z_top) from the weight per unit floor between
+    with checked bins, of the runs flagged condensed or (by default) of the others, the beds the
+    verdicts judge: (the deviations of p_zz(z) - p_zz(z_top) from the weight per unit floor between
     z and the highest checked bin z_top, in their SE, bin by bin; each run's (p_bottom - p_top) /
     (weight between) - 1 over its whole checked range, and its SE)."""
     zs, ratios, ratio_errs = [], [], []
-    for run, q in profiles[profiles["balance_checked"].astype(bool)].groupby("run"):
+    chosen = set(runs.loc[runs["condensed"].astype(bool) == condensed, "run"])
+    checked = profiles[profiles["balance_checked"].astype(bool) & profiles["run"].isin(chosen)]
+    for run, q in checked.groupby("run"):
         q = q.sort_values("z_cm")
         if len(q) < 3:
             continue
@@ -197,21 +200,25 @@ def gas_balance(profiles):
     return pd.concat(zs), np.array(ratios), np.array(ratio_errs)
 
 
-def test_the_gas_carries_the_weight_above_it_in_the_bulk_run_by_run(profiles):
+@pytest.mark.parametrize("condensed", [False, pytest.param(True, marks=pytest.mark.xfail(
+    strict=True, reason="a known failure, reported in docs/dem-gravity.md (The force balances): in the condensed "
+    "beds (the 3D beds over the vibrated floor, bulk nu ~0.4, flagged and not judged) the slab pressure exceeds the "
+    "weight above by 9 to 28 %, 4.8 to 8 SE, in every run; strict, so a sweep whose condensed beds balance says so"))])
+def test_the_gas_carries_the_weight_above_it_in_the_bulk_run_by_run(profiles, runs, condensed):
     """Bin by bin the deviations scatter as their errors do (rms below 1.5 SE, none beyond 5 SE), and
     across the whole checked range of each run the pressure difference is the weight between within 3 SE."""
-    zs, r, re = gas_balance(profiles)
+    zs, r, re = gas_balance(profiles, runs, condensed)
     assert np.sqrt(np.mean(zs**2)) < 1.5 and np.max(np.abs(zs)) < 5, (np.sqrt(np.mean(zs**2)), np.max(np.abs(zs)))
     assert np.all(np.abs(r) < 3 * re), list(zip(r, re))
 
 
 @pytest.mark.xfail(strict=True, reason="a known failure of the committed data, reported in docs/dem-gravity.md "
-                   "(The force balances): over the runs the pressure falls short of the weight by 3.7 +- 1.4 %, "
-                   "2.7 SE, not explained; strict, so a sweep whose data pass this check says so")
-def test_the_gas_carries_the_weight_above_it_in_the_bulk_over_the_runs(profiles):
+                   "(The force balances): over the judged runs the pressure falls short of the weight by "
+                   "2.5 +- 0.84 %, 2.9 SE, not explained; strict, so a sweep whose data pass this check says so")
+def test_the_gas_carries_the_weight_above_it_in_the_bulk_over_the_runs(profiles, runs):
     """The weighted mean over the runs of (p_bottom - p_top) / (weight between) - 1 is within 2 of its
     SE of 0: a systematic error of the pressure (a missing share of the contact stress) shows here."""
-    _, r, re = gas_balance(profiles)
+    _, r, re = gas_balance(profiles, runs)
     w = re**-2
     mean, mean_err = np.sum(w * r) / np.sum(w), np.sum(w) ** -0.5
     assert abs(mean) < 2 * mean_err, (mean, mean_err)

@@ -146,12 +146,17 @@ else:
 for ax, drive in ((c, "bath"), (d_ax, "vibrated")):
     part = sstar[(sstar["drive"] == drive) & np.isclose(sstar["e"], 0.85)].sort_values("phi") if len(sstar) else sstar
     letter = "(c)" if drive == "bath" else "(d)"
+    three = part[part["D"] == 3] if len(part) else part
+    shown = np.isfinite(three["s_star_dem"].to_numpy(float)).any() if len(three) else False
     ax.set(xlabel="size ratio φ", ylabel="s* (density ratio where z_rel = 0)", yscale="log",
-           title=f"{letter} {drive} drive, e = 0.85: s*(φ)" + (" (3D open, dotted)" if (part["D"] == 3).any() else ""))
+           title=f"{letter} {drive}, e = 0.85: s*(φ)" + ("; 3D open, dotted" if shown else ""))
     log_axis(ax.yaxis, powers=False)
     if not len(part):
         note(ax, "no e = 0.85 point committed yet")
         continue
+    if len(three) and (three["judged_s"] == 0).all():  # 3D committed, none of it judged
+        ax.text(0.2, 0.97, "3D: no judged point\n(condensed or floor-driven)", transform=ax.transAxes,
+                fontsize=7.5, color="0.4", va="top")
     found = False
     for dim, sub in part.groupby("D"):
         dim = int(dim)
@@ -226,6 +231,6 @@ handles += [Line2D([], [], color="k", marker="o", markersize=3.5, linestyle="non
 handles += [Line2D([], [], color="0.3", linestyle=LINE_STYLE[key], label=f"models, {key[0]}D {key[1]} drive (g, h)")
             for key in LINE_STYLE if len(released) and ((released["D"] == key[0]) & (released["drive"] == key[1])).any()]
 fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=8, frameon=False, bbox_to_anchor=(0.5, 0.0))
-dims = f"{D}D; (c, d, g, h) 2D and 3D" if len(every_point) and (every_point["D"] == 3).any() else f"{D}D"
+dims = f"{D}D, and 3D where the legends say" if len(every_point) and (every_point["D"] == 3).any() else f"{D}D"
 fig.suptitle(f"The intruder under gravity in a fluidised DEM bed ({dims}) against the models (DEM: 2 SE)", fontsize=11)
 save_figure(fig, snakemake)

@@ -95,7 +95,9 @@ def rises(table, quote, drive, k):
     detail = _tally([(p[0], p[3]) for p in per]) if per else f"no judged point at s = 1, φ > 1 in the {drive} drive yet"
     models = [f"{m}: " + (_span(pts[f"z_rel_d_{m}"]) + " d" if m in ("archimedes", "nonequipartition", "enskog")
                           else "sign " + "".join(sign_symbol(s) for s in pts[f"sign_{m}"])) for m in MODELS] if per else []
-    numbers = (f"z_rel = {_span(pts['z_rel_d'], 2)} d over {phi_list(pts['phi'])}" if per else detail)[:110]
+    over = "; ".join((f"{int(D)}D " if pts["D"].nunique() > 1 else "") + phi_list(part["phi"])
+                     for D, part in pts.groupby("D")) if per else ""  # 2D's and 3D's phi apart
+    numbers = (f"z_rel = {_span(pts['z_rel_d'], 2)} d over {over}" if per else detail)[:110]
     return _row(f"a large same-material intruder rises ({drive} drive)", quote,
                 f"{drive} drive, e = {fmt(FIG5_E)}, s = 1 (the paper's intruder), each judged φ > 1: rises where "
                 f"z_rel = ⟨z_I⟩ − ⟨z_F⟩ > {fmt(k)} SE, sinks where < −{fmt(k)} SE, else not resolved",
@@ -231,7 +233,7 @@ def no_threshold(table, quote, k):
         dem.append(f"{name}: {phi_list(part['phi'])}, signs {''.join(sign_symbol(s) for s in signs)}: {text}")
         series.append((name, {"rises": SUPPORTED, "sinks": CONTRADICTED, "not testable": UNTESTABLE}[what]))
     word = combine(w for _, w in series) if series else UNTESTABLE
-    detail = (tally(series, "drives") if series else "fewer than 2 φ at s = 1 in every drive yet")
+    detail = (tally(series, "series") if series else "fewer than 2 φ at s = 1 in every drive yet")
     return _row("there is no threshold φ_c (DEM, s = 1)", quote,
                 f"e = {fmt(FIG5_E)}, s = 1, per drive: a threshold where some φ > 1 does not rise (z_rel ≤ {fmt(k)} SE) "
                 "below the smallest φ that rises; supported where every φ > 1 rises; not testable where none rises (a "
