@@ -178,8 +178,8 @@ def test_the_intruder_at_equilibrium_has_the_baths_temperature_at_every_size(poi
 # -- the balances ---------------------------------------------------------------------------------------
 def gas_balance(profiles, runs, condensed=False):
     """dp/dz = -n m g between two heights of the bulk (where the intruder does not reach), in every run
-    with checked bins, of the runs flagged condensed or (by default) of the others, the beds the
-    verdicts judge: (the deviations of p_zz(z) - p_zz(z_top) from the weight per unit floor between
+    with checked bins, of the runs flagged condensed or (by default) of the others (the floor-driven
+    ones among them): (the deviations of p_zz(z) - p_zz(z_top) from the weight per unit floor between
     z and the highest checked bin z_top, in their SE, bin by bin; each run's (p_bottom - p_top) /
     (weight between) - 1 over its whole checked range, and its SE)."""
     zs, ratios, ratio_errs = [], [], []
@@ -196,18 +196,22 @@ def gas_balance(profiles, runs, condensed=False):
         zs.append((dp - dw) / err)
         ratios.append(dp.iloc[0] / dw.iloc[0] - 1)
         ratio_errs.append(err.iloc[0] / dw.iloc[0])
-    assert len(zs) >= 3
+    if not zs:
+        return pd.Series(dtype=float), np.array(ratios), np.array(ratio_errs)
     return pd.concat(zs), np.array(ratios), np.array(ratio_errs)
 
 
 @pytest.mark.parametrize("condensed", [False, pytest.param(True, marks=pytest.mark.xfail(
     strict=True, reason="a known failure, reported in docs/dem-gravity.md (The force balances): in the condensed "
     "beds (the 3D beds over the vibrated floor, bulk nu ~0.4, flagged and not judged) the slab pressure exceeds the "
-    "weight above by 9 to 28 %, 4.8 to 8 SE, in every run; strict, so a sweep whose condensed beds balance says so"))])
+    "weight above by 9.5 to 28 %, 4.8 to 8.2 SE, in every run; strict, so a sweep whose condensed beds balance says so"))])
 def test_the_gas_carries_the_weight_above_it_in_the_bulk_run_by_run(profiles, runs, condensed):
     """Bin by bin the deviations scatter as their errors do (rms below 1.5 SE, none beyond 5 SE), and
     across the whole checked range of each run the pressure difference is the weight between within 3 SE."""
     zs, r, re = gas_balance(profiles, runs, condensed)
+    if condensed and not len(r):
+        return  # no condensed bed with checked bins: nothing fails, and the strict xfail reports it
+    assert len(r) >= 3
     assert np.sqrt(np.mean(zs**2)) < 1.5 and np.max(np.abs(zs)) < 5, (np.sqrt(np.mean(zs**2)), np.max(np.abs(zs)))
     assert np.all(np.abs(r) < 3 * re), list(zip(r, re))
 

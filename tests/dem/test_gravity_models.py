@@ -318,6 +318,7 @@ def test_the_friction_figure_csv_carries_the_measured_friction_unchanged_and_the
     assert list(out["run"]) == list(measured["run"])
     pd.testing.assert_frame_equal(out[measured.columns], measured)  # copied, not recomputed
     three = out["D"] == 3
+    assert three.any() and (~three).any()  # the sweep measures the friction in both dimensions
     assert out.loc[~three, "stokes_friction"].isna().all()  # no friction's units in 2D
     assert (out.loc[three, "stokes_friction"] > 0).all()
     np.testing.assert_allclose(out["gamma_over_stokes"], out["gamma"] / out["stokes_friction"], rtol=1e-12)

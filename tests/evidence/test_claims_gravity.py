@@ -58,6 +58,15 @@ def test_the_rise_row_leaves_out_light_condensed_and_other_drives_points_and_say
     assert r["word"] == UNTESTABLE and "no judged point" in r["detail"]
 
 
+def test_the_rise_row_states_2d_and_3d_apart():
+    rows = [point(phi=p, z_rel_d=-8.0, **{"sign_weight": -1}) for p in (2.0, 4.0)]
+    rows += [point(D=3, phi=p, z_rel_d=-3.0, **{"sign_weight": 1, "z_rel_d_archimedes": 7.0}) for p in (2.0, 4.0, 6.0)]
+    r = cgv.rises(table(*rows), QUOTE, "bath", K)
+    assert r["dem"] == ["2D z_rel -8 d at 2 φ; 3D z_rel -3 d at 3 φ"]
+    assert "weight: 2D sign −−; 3D sign +++" in r["models"]
+    assert "archimedes: 2D -4 d; 3D 7 d" in r["models"]
+
+
 # ------------------------------------------------------------------ the rise velocity grows with phi
 def test_the_rise_velocity_row_is_the_sign_of_the_slope_of_u_s_against_phi():
     grows = table(*[point(phi=p, u_s=0.1 * p, u_s_err=0.01) for p in (2.0, 4.0, 6.0)])

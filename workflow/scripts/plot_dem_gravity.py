@@ -229,7 +229,8 @@ handles += [Line2D([], [], color="k", marker="o", markersize=3.5, linestyle="non
             Line2D([], [], color="0.45", marker="^", markersize=3.5, markerfacecolor="white", linestyle="none",
                    label="DEM, LAMMPS's contact force (b)")]
 handles += [Line2D([], [], color="0.3", linestyle=LINE_STYLE[key], label=f"models, {key[0]}D {key[1]} drive (g, h)")
-            for key in LINE_STYLE if len(released) and ((released["D"] == key[0]) & (released["drive"] == key[1])).any()]
+            for key in LINE_STYLE if len(released) and ((released["D"] == key[0]) & (released["drive"] == key[1])
+                                                         & released["judged"].astype(bool)).any()]  # lines drawn
 fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=8, frameon=False, bbox_to_anchor=(0.5, 0.0))
 dims = f"{D}D, and 3D where the legends say" if len(every_point) and (every_point["D"] == 3).any() else f"{D}D"
 fig.suptitle(f"The intruder under gravity in a fluidised DEM bed ({dims}) against the models (DEM: 2 SE)", fontsize=11)

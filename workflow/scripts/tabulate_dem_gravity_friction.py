@@ -32,7 +32,8 @@ about = [f"Written by rule `tabulate_dem_gravity_friction` from `{snakemake.inpu
          "The intruder's height held, its horizontal motion free, a horizontal force F on it: γ = F / <v_x>, in the "
          "vibrated drive relative to the grains (which carry the opposite force); drift / thermal: <v_x> over the "
          "spread of its v_x.",
-         "6πμr_I: the paper's Stokes friction (Eq. (u)) with its Enskog viscosity at the gas's ν and T at the height "
-         "(the point's steady run, seed 1); in 2D — (the paper's 2D drag has no friction's units, docs/errata.md)."]
+         "6πμr_I: the paper's Stokes friction (Eq. (drag)) with its Enskog viscosity at the gas's ν and T at the height "
+         "(the point's steady run, seed 1; the ratio's error is γ's alone); in 2D — (the paper's 2D drag has no "
+         "friction's units, docs/errata.md)."]
 Path(snakemake.output.md).write_text(document("The bed under gravity in the DEM: the intruder's friction", about,
                                               header, rows), encoding="utf-8")

@@ -30,6 +30,7 @@ from .dem_scene import _weighted_slope  # weights 1/se^2, NaN below 3 points
 from .verdicts import CONTRADICTED, NOT_RESOLVED, SUPPORTED, UNTESTABLE, combine, tally
 
 HEADING = "## The intruder under gravity in the DEM"
+HEIGHT_MODELS = ("archimedes", "nonequipartition", "enskog")  # the models with a steady height
 DRIVES = ("bath", "vibrated")
 FIG5_E = 0.85  # Fig. 5's restitution, the e of the sweep
 # The seeds the sweep runs where a verdict is close, at the s nearest s* (config dem_gravity.close_seeds),
@@ -86,23 +87,25 @@ def rises(table, quote, drive, k):
     """A large same-material intruder rises (one drive): s = 1, phi > 1, e = 0.85."""
     pts = _judged(table)
     pts = pts[(pts["drive"] == drive) & np.isclose(pts["s"], 1.0) & (pts["phi"] > 1) & np.isclose(pts["e"], FIG5_E)]
-    pts = pts.sort_values("phi")
+    pts = pts.sort_values(["D", "phi"])
     per = []
     for _, r in pts.iterrows():
         what = {1: "rises", -1: "sinks", 0: "not resolved"}[int(r["sign_dem"])]
         per.append((_label(r), f"z_rel = {_pm(r['z_rel_d'], r['z_rel_err_d'])} d", _model_signs(r), what))
     word = combine(WORD[p[3]] for p in per) if per else UNTESTABLE
     detail = _tally([(p[0], p[3]) for p in per]) if per else f"no judged point at s = 1, φ > 1 in the {drive} drive yet"
-    models = [f"{m}: " + (_span(pts[f"z_rel_d_{m}"]) + " d" if m in ("archimedes", "nonequipartition", "enskog")
-                          else "sign " + "".join(sign_symbol(s) for s in pts[f"sign_{m}"])) for m in MODELS] if per else []
-    over = "; ".join((f"{int(D)}D " if pts["D"].nunique() > 1 else "") + phi_list(part["phi"])
-                     for D, part in pts.groupby("D")) if per else ""  # 2D's and 3D's phi apart
+    # each dimension apart (2D's unprefixed where it is the only one)
+    dims = [(("" if pts["D"].nunique() == 1 else f"{int(D)}D "), part) for D, part in pts.groupby("D")]
+    models = [f"{m}: " + "; ".join(prefix + (_span(part[f"z_rel_d_{m}"]) + " d" if m in HEIGHT_MODELS else
+                                             "sign " + "".join(sign_symbol(x) for x in part[f"sign_{m}"]))
+                                   for prefix, part in dims) for m in MODELS] if per else []
+    over = "; ".join(prefix + phi_list(part["phi"]) for prefix, part in dims) if per else ""
+    dem = "; ".join(f"{prefix}z_rel {_span(part['z_rel_d'], 3)} d at {len(part)} φ" for prefix, part in dims)
     numbers = (f"z_rel = {_span(pts['z_rel_d'], 2)} d over {over}" if per else detail)[:110]
     return _row(f"a large same-material intruder rises ({drive} drive)", quote,
                 f"{drive} drive, e = {fmt(FIG5_E)}, s = 1 (the paper's intruder), each judged φ > 1: rises where "
                 f"z_rel = ⟨z_I⟩ − ⟨z_F⟩ > {fmt(k)} SE, sinks where < −{fmt(k)} SE, else not resolved",
-                [f"z_rel {_span(pts['z_rel_d'], 3)} d at {len(per)} φ"] if per else [detail], models, word, detail,
-                numbers, per)
+                [dem] if per else [detail], models, word, detail, numbers, per)
 
 
 def rise_grows(table, quote, k):
@@ -248,7 +251,7 @@ def buoyancy(table, k):
     pts = pts[(pts["e"] < 1) & (pts["above_share"] >= 0.1) & np.isfinite(pts["excess_err"].to_numpy(float))] \
         if len(pts) else pts
     per, needs = [], []
-    for _, r in pts.sort_values(["drive", "phi", "s"]).iterrows():
+    for _, r in pts.sort_values(["D", "drive", "phi", "s"]).iterrows():
         thermal, x, se = float(r["thermal_printed"]), float(r["excess"]), float(r["excess_err"])
         if k * se > abs(thermal):
             what = "not resolved"
@@ -278,17 +281,18 @@ def temperature(table, k):
     """The intruder's temperature equals the gas's: T_I/T_F = 1 within k SE (phi > 1; phi = 1 the baseline)."""
     pts = _judged(table)
     per = []
-    for _, r in pts.sort_values(["drive", "e", "phi", "s"]).iterrows():
+    for _, r in pts.sort_values(["D", "drive", "e", "phi", "s"]).iterrows():
         x, se = float(r["T_ratio"]), float(r["T_ratio_err"])
         what = "not testable" if not np.isfinite(se) else ("equal" if abs(x - 1) <= k * se else "unequal")
         per.append((_label(r), f"T_I/T_F = {_pm(x, se)}", f"nonequipartition: {fmt(r['T_ratio_nonequipartition'], 3)}",
                     what))
-    large = [p for p, (_, r) in zip(per, pts.sort_values(["drive", "e", "phi", "s"]).iterrows()) if r["phi"] > 1]
+    large = [p for p, (_, r) in zip(per, pts.sort_values(["D", "drive", "e", "phi", "s"]).iterrows()) if r["phi"] > 1]
     word = combine(WORD[p[3]] for p in large) if large else UNTESTABLE
     detail = _tally([(p[0], p[3]) for p in large]) if large else "no judged point with φ > 1 yet"
     base = pts[np.isclose(pts["phi"], 1.0) & np.isclose(pts["s"], 1.0)]
     dem = [f"φ > 1: T_I/T_F {_span(pts.loc[pts['phi'] > 1, 'T_ratio'])} at {len(large)} points"] + [
-        f"baseline φ = 1, s = 1, {r['drive']} e = {fmt(r['e'], 3)}: {_pm(r['T_ratio'], r['T_ratio_err'])}"
+        f"baseline φ = 1, s = 1, {'' if int(r['D']) == 2 else '3D '}{r['drive']} e = {fmt(r['e'], 3)}: "
+        f"{_pm(r['T_ratio'], r['T_ratio_err'])}"
         for _, r in base.iterrows()]
     return _row("the intruder's temperature equals the gas's", "The intruder is at the gas's temperature (the paper's "
                 "(Eqmov) has one T; the weight and archimedes models assume it)",
@@ -325,7 +329,7 @@ def needs(sstar, drive, k, table=None):
         per.append((label, f"s* = {sdem}; {int(g['judged_s'])} s judged",
                     ", ".join(f"{m} {fmt(g[f's_star_{m}'], 3)}" for m in MODELS if m != "paper"),
                     f"least: {least or 'none'} (of the library's four: {library or 'none'})"))
-        groups.append((label, least, library))
+        groups.append((label, least, library, int(g["D"])))
         seeds = _close_point_seeds(table, g) if table is not None else None
         if seeds is not None and seeds < CLOSE_SEEDS[int(g["D"])]:
             thin.append(label)
@@ -335,19 +339,25 @@ def needs(sstar, drive, k, table=None):
     else:
         described = [gr for gr in groups if gr[1]]
         word = SUPPORTED if len(described) == len(groups) else CONTRADICTED
-        most = max((gr[1] for gr in described), key=order.get) if described else ""
-        most_library = max((gr[2] for gr in groups if gr[2]), key=order.get, default="")
+        needs_of = []  # what each dimension's groups need, 2D's and 3D's apart
+        for D in sorted({gr[3] for gr in groups}):
+            mine = [gr for gr in groups if gr[3] == D]
+            most = max((gr[1] for gr in mine if gr[1]), key=order.get, default="")
+            most_library = max((gr[2] for gr in mine if gr[2]), key=order.get, default="")
+            needs_of.append(("" if len(set(gr[3] for gr in groups)) == 1 else f"{D}D ")
+                            + f"needs {most or 'none'} (library's four: {most_library or 'none'})")
+        most = "; ".join(needs_of)
         none = [gr[0] for gr in groups if not gr[1]]
-        detail = (f"the drive needs {most or 'none'} (of the library's four: {most_library or 'none'})"
+        detail = (f"the drive {most.replace('library', 'of the library')}"
                   + (f"; none of the five at {', '.join(none)}" if none else ""))
-        numbers = (f"needs {most or 'none'} (library's four: {most_library or 'none'}); least per group: "
+        numbers = (f"{most}; least per group: "
                    + tally([(gr[0], gr[1] or 'none') for gr in groups], "groups").split(";")[0])[:110]
         if thin:
             word = NOT_RESOLVED
             detail = (f"one seed at the s nearest s* in {len(thin)} of {len(groups)} groups (the sweep's "
                       f"{CLOSE_SEEDS[2]} seeds not run at that s); on those: {detail}")
-            numbers = (f"one seed at the s nearest s* in {len(thin)} of {len(groups)} groups; on one seed it needs "
-                       f"{most or 'none'}")[:110]
+            numbers = (f"one seed at the s nearest s* in {len(thin)} of {len(groups)} groups; on one seed it "
+                       f"{most}")[:110]
     return _row(f"some model describes the {drive} drive (which it needs)",
                 f"Which model the {drive} drive needs: the least of paper, weight, archimedes, nonequipartition (and "
                 "enskog, this project's) that describes it",
