@@ -339,16 +339,16 @@ def needs(sstar, drive, k, table=None):
     else:
         described = [gr for gr in groups if gr[1]]
         word = SUPPORTED if len(described) == len(groups) else CONTRADICTED
-        needs_of = []  # what each dimension's groups need, 2D's and 3D's apart
-        for D in sorted({gr[3] for gr in groups}):
+        needs_of = []  # what each dimension's groups need, 2D's and 3D's apart: (prefix, most, library's)
+        dims = sorted({gr[3] for gr in groups})
+        for D in dims:
             mine = [gr for gr in groups if gr[3] == D]
-            most = max((gr[1] for gr in mine if gr[1]), key=order.get, default="")
-            most_library = max((gr[2] for gr in mine if gr[2]), key=order.get, default="")
-            needs_of.append(("" if len(set(gr[3] for gr in groups)) == 1 else f"{D}D ")
-                            + f"needs {most or 'none'} (library's four: {most_library or 'none'})")
-        most = "; ".join(needs_of)
+            needs_of.append(("" if len(dims) == 1 else f"{D}D ",
+                             max((gr[1] for gr in mine if gr[1]), key=order.get, default="") or "none",
+                             max((gr[2] for gr in mine if gr[2]), key=order.get, default="") or "none"))
+        most = "; ".join(f"{p}needs {m} (library's four: {lib})" for p, m, lib in needs_of)
         none = [gr[0] for gr in groups if not gr[1]]
-        detail = (f"the drive {most.replace('library', 'of the library')}"
+        detail = ("the drive " + "; ".join(f"{p}needs {m} (of the library's four: {lib})" for p, m, lib in needs_of)
                   + (f"; none of the five at {', '.join(none)}" if none else ""))
         numbers = (f"{most}; least per group: "
                    + tally([(gr[0], gr[1] or 'none') for gr in groups], "groups").split(";")[0])[:110]
